@@ -1,0 +1,47 @@
+"""Shared test helpers: hand-built worlds from inline scenario dicts."""
+
+import numpy as np
+import pytest
+
+from lognav.scenarios.schema import Scenario
+from lognav.sim import World
+
+
+def make_world(
+    starts, goals, obstacles=(), walls=(), pedestrians=(), time_limit=30.0, bounds=(-10, -10, 10, 10), **kw
+) -> World:
+    """A World with fixed robots, fixed obstacles and no randomness in the layout."""
+    sc = Scenario.model_validate(
+        {
+            "name": "handmade",
+            "time_limit": time_limit,
+            "bounds": list(bounds),
+            "walls": [list(w) for w in walls],
+            "obstacles": list(obstacles),
+            "pedestrians": list(pedestrians),
+            "robots": {
+                "placement": "fixed",
+                "starts": [list(s) for s in starts],
+                "goals": [list(g) for g in goals],
+                "min_goal_distance": 0.0,
+                "obstacle_clearance": 0.0,
+                "min_separation": 0.0,
+            },
+        }
+    )
+    return World(sc, seed=0, **kw)
+
+
+@pytest.fixture
+def world_factory():
+    return make_world
+
+
+def drive(world: World, action, steps: int):
+    """Apply the same (v, w) to every robot for `steps` steps or until the episode ends."""
+    act = np.tile(np.asarray(action, dtype=np.float64), (world.n, 1))
+    for _ in range(steps):
+        if world.done:
+            break
+        world.step(act)
+    return world

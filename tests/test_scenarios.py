@@ -1,0 +1,208 @@
+"""Every shipped scenario generates valid episodes; bad files fail with a message naming file and field."""
+
+import numpy as np
+import pytest
+
+from lognav.scenarios.schema import ScenarioError, available_scenarios, load_scenario
+from lognav.sim import ROBOT_RADIUS, World
+
+SHIPPED = available_scenarios()
+EXPECTED = {
+    "crowd",
+    "circle",
+    "narrow",
+    "env_a_crowd",
+    "env_a_narrow",
+    "circle1",
+    "circle2",
+    "cross",
+    "corridor",
+    "real_static",
+    "real_fast",
+    "real_blocked",
+    "real_pedestrians",
+    "real_corridor",
+    "real_corridor_person",
+}
+PAPER_COUNTS = {  # (robots, obstacles) fixed by the paper
+    "env_a_crowd": (6, 16),
+    "env_a_narrow": (6, 3),
+    "circle1": (15, 8),
+    "circle2": (20, 16),
+    "cross": (8, 0),
+    "corridor": (6, 0),
+}
+
+
+def test_all_paper_scenarios_are_shipped():
+    assert EXPECTED <= set(SHIPPED)
+
+
+@pytest.mark.parametrize("name", sorted(PAPER_COUNTS))
+def test_paper_counts(name):
+    sc = load_scenario(name)
+    assert (sc.n_robots, sc.n_obstacles) == PAPER_COUNTS[name]
+
+
+def test_circle_radius_ranges_and_antipodal_goals():
+    for name, (lo, hi) in {"circle1": (5, 7), "circle2": (4, 6)}.items():
+        w = World.from_scenario(name, seed=0)
+        r = np.hypot(*w.poses[:, :2].T)
+        assert np.all((r >= lo) & (r <= hi))
+        np.testing.assert_allclose(w.goals, -w.poses[:, :2], atol=1e-12)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_twenty_seeds_give_valid_episodes(name):
+    w = World.from_scenario(name, seed=0)
+    sc = w.scenario
+    for seed in range(20):
+        w.reset(seed)
+        starts, goals = w.poses[:, :2], w.goals
+        assert starts.shape == (sc.n_robots, 2) and w.scans.shape == (sc.n_robots, 960)
+        assert len(w.circles) + len(w.polygons) == sc.n_obstacles
+        # starts and goals clear of obstacles, walls and each other
+        assert np.all(w.layout.clearance(starts) >= ROBOT_RADIUS), (name, seed)
+        assert np.all(w.layout.clearance(goals) >= ROBOT_RADIUS), (name, seed)
+        if sc.n_robots > 1:
+            d = np.hypot(*(starts[:, None] - starts[None]).transpose(2, 0, 1))
+            g = np.hypot(*(goals[:, None] - goals[None]).transpose(2, 0, 1))
+            off = ~np.eye(sc.n_robots, dtype=bool)
+            assert d[off].min() > 2 * ROBOT_RADIUS and g[off].min() > 2 * ROBOT_RADIUS
+        # nothing collides at the start: one step standing still changes no flag
+        w.step(np.zeros((w.n, 2)))
+        if not sc.pedestrians:
+            assert not w.collided.any() and not w.arrived.any()
+        assert np.all((w.scans >= 0) & (w.scans <= 6.0))
+
+
+def test_same_seed_same_episode_bit_for_bit():
+    a = World.from_scenario("circle2", seed=7)
+    b = World.from_scenario("circle2", seed=7)
+    rng = np.random.default_rng(0)
+    for _ in range(60):
+        act = rng.uniform([0, -1], [0.6, 1], (a.n, 2))
+        a.step(act)
+        b.step(act)
+    assert a.poses.tobytes() == b.poses.tobytes() and a.scans.tobytes() == b.scans.tobytes()
+    assert a.collided.tolist() == b.collided.tolist()
+    c = World.from_scenario("circle2", seed=8)
+    assert c.poses.tobytes() != World.from_scenario("circle2", seed=7).poses.tobytes()
+
+
+def test_reset_with_seed_reproduces_and_without_seed_continues():
+    w = World.from_scenario("crowd", seed=3)
+    first = w.poses.copy()
+    w.reset()
+    assert not np.array_equal(first, w.poses)
+    w.reset(3)
+    assert np.array_equal(first, w.poses)
+
+
+def test_noise_and_dropout_are_seeded_and_calibrated(tmp_path):
+    import yaml
+
+    d = load_scenario("circle2").model_dump(mode="json")
+    d["lidar"] = {"noise_std": 0.05, "dropout": 0.1}
+    p = tmp_path / "noisy.yaml"
+    p.write_text(yaml.safe_dump(d))
+    a, b = World.from_scenario(p, seed=1), World.from_scenario(p, seed=1)
+    clean = World.from_scenario("circle2", seed=1)
+    assert a.scans.tobytes() == b.scans.tobytes()
+    hit = clean.scans < 6.0
+    dropped = hit & (a.scans == 6.0)
+    assert abs(dropped.sum() / hit.sum() - 0.1) < 0.02
+    err = (a.scans - clean.scans)[hit & ~dropped]
+    assert abs(err.std() - 0.05) < 0.005 and abs(err.mean()) < 0.005
+    assert np.all(a.scans[~hit] == 6.0)  # misses stay misses
+
+
+def test_user_yaml_path_is_accepted(tmp_path):
+    p = tmp_path / "mine.yaml"
+    p.write_text(
+        "time_limit: 10\nbounds: [-3, -3, 3, 3]\nboundary_walls: true\n"
+        "obstacles:\n  - {shape: circle, center: [0, 0], radius: 0.5}\n"
+        "robots: {placement: random, count: 3, start_region: [-2.5, -2.5, 2.5, 2.5],"
+        " goal_region: [-2.5, -2.5, 2.5, 2.5]}\n"
+    )
+    w = World.from_scenario(str(p), seed=0)
+    assert w.name == "mine" and w.n == 3 and w.max_steps == 100 and w.walls.shape == (4, 4)
+
+
+BAD = {
+    "not yaml": ("time_limit: [1, 2\n", "invalid YAML"),
+    "top level list": ("- 1\n- 2\n", "expected a mapping"),
+    "missing robots": ("time_limit: 10\nbounds: [0, 0, 5, 5]\n", "field 'robots': Field required"),
+    "negative time": (
+        "time_limit: -1\nbounds: [0, 0, 5, 5]\nrobots: {placement: fixed, starts: [[1,1,0]], "
+        "goals: [[2,2]]}\n",
+        "field 'time_limit'",
+    ),
+    "typo field": (
+        "time_limit: 10\nbounds: [0, 0, 5, 5]\nrobotz: 3\nrobots: {placement: fixed, "
+        "starts: [[1,1,0]], goals: [[2,2]]}\n",
+        "field 'robotz': Extra inputs are not permitted",
+    ),
+    "inverted bounds": (
+        "time_limit: 10\nbounds: [5, 0, 0, 5]\nrobots: {placement: fixed, starts: [[1,1,0]], "
+        "goals: [[2,2]]}\n",
+        "field 'bounds': rectangle",
+    ),
+    "circle without radius": (
+        "time_limit: 10\nbounds: [0, 0, 5, 5]\nrobots: {placement: circle, count: 4}\n",
+        "placement 'circle' needs field 'radius'",
+    ),
+    "concave polygon": (
+        "time_limit: 10\nbounds: [0, 0, 5, 5]\nobstacles:\n  - {shape: polygon, vertices: "
+        "[[0,0],[2,0],[1,0.2],[1,2]]}\nrobots: {placement: fixed, starts: [[4,4,0]], goals: [[3,3]]}\n",
+        "field 'obstacles[0].vertices': polygon vertices must form a convex polygon",
+    ),
+    "unknown shape": (
+        "time_limit: 10\nbounds: [0, 0, 5, 5]\nobstacles:\n  - {shape: star, center: [1, 1]}\n"
+        "robots: {placement: fixed, starts: [[4,4,0]], goals: [[3,3]]}\n",
+        "field 'obstacles[0]'",
+    ),
+    "starts goals mismatch": (
+        "time_limit: 10\nbounds: [0, 0, 5, 5]\nrobots: {placement: fixed, "
+        "starts: [[1,1,0], [2,2,0]], goals: [[3,3]]}\n",
+        "2 starts but 1 goals",
+    ),
+    "size range inverted": (
+        "time_limit: 10\nbounds: [0, 0, 5, 5]\nrandom_obstacles:\n  - {count: 2, size: [0.5, "
+        "0.2], region: [0, 0, 5, 5]}\nrobots: {placement: fixed, starts: [[1,1,0]], "
+        "goals: [[3,3]]}\n",
+        "field 'random_obstacles[0].size': range",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_files_are_rejected_with_file_field_and_reason(tmp_path, case):
+    text, expected = BAD[case]
+    p = tmp_path / "bad.yaml"
+    p.write_text(text)
+    with pytest.raises(ScenarioError) as e:
+        World.from_scenario(p)
+    assert str(p) in str(e.value) and expected in str(e.value), str(e.value)
+
+
+def test_unplaceable_scenarios_fail_clearly(tmp_path):
+    p = tmp_path / "jammed.yaml"
+    p.write_text(
+        "time_limit: 10\nbounds: [0, 0, 2, 2]\nrandom_obstacles:\n  - {count: 30, size: [0.4, 0.5], "
+        "region: [0, 0, 2, 2]}\nrobots: {placement: fixed, starts: [[1,1,0]], goals: [[1.5,1.5]]}\n"
+    )
+    with pytest.raises(ScenarioError, match="random_obstacles\\[0\\].*could not place 30 obstacles"):
+        World.from_scenario(p)
+    q = tmp_path / "crowded.yaml"
+    q.write_text(
+        "time_limit: 10\nbounds: [0, 0, 1, 1]\nrobots: {placement: random, count: 10, "
+        "start_region: [0, 0, 1, 1], goal_region: [0, 0, 1, 1]}\n"
+    )
+    with pytest.raises(ScenarioError, match="field 'robots': could not place robot"):
+        World.from_scenario(q)
+
+
+def test_unknown_scenario_name_lists_the_shipped_ones():
+    with pytest.raises(ScenarioError, match="unknown scenario 'nope'.*circle2"):
+        load_scenario("nope")
