@@ -1,0 +1,125 @@
+"""Encoder registry keyed by method name, and the observation builder the environments use."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from gymnasium import spaces
+
+from ._conventions import MAP_SIZE, N_BEAMS, N_SECTORS
+from .gridmap import grid_map, grid_map_codes
+from .logmap import log_map, log_map_codes
+from .scan import angular, raw
+from .stack import FrameStack, goal_features
+
+N_FRAMES = 3
+"""Frames stacked per observation (paper: 3)."""
+
+
+@dataclass(frozen=True)
+class Encoder:
+    """One observation method.
+
+    name: registry key; frame_shape: shape of one robot's frame; encode: ``(N, 960)`` scans in metres
+    -> ``(N, *frame_shape)`` float32 in [0, 1]; encode_codes: for the map encoders, the same frames as
+    uint8 codes (0 free, 1 obstacle, 2 unknown) for compact buffers (`from_codes` turns them back),
+    None for range encoders; description: one line for help texts.
+    """
+
+    name: str
+    frame_shape: tuple[int, ...]
+    encode: Callable[[np.ndarray], np.ndarray]
+    encode_codes: Callable[[np.ndarray], np.ndarray] | None = None
+    description: str = ""
+    is_map: bool = False
+
+    def observation_space(self, n_frames: int = N_FRAMES) -> spaces.Dict:
+        """One robot's observation space: ``frames`` Box [0, 1] ``(n_frames, *frame_shape)`` float32 and
+        ``goal`` Box ``(3,)`` float32 (goal x, y in metres in the robot frame and its bearing in rad)."""
+        return spaces.Dict(
+            {
+                "frames": spaces.Box(0.0, 1.0, (n_frames, *self.frame_shape), np.float32),
+                "goal": spaces.Box(-np.inf, np.inf, (3,), np.float32),
+            }
+        )
+
+
+ENCODERS: dict[str, Encoder] = {
+    "logmap": Encoder(
+        name="logmap",
+        frame_shape=(MAP_SIZE, MAP_SIZE),
+        encode=log_map,
+        encode_codes=log_map_codes,
+        description="logarithmic map (the paper's method)",
+        is_map=True,
+    ),
+    "gridmap": Encoder(
+        name="gridmap",
+        frame_shape=(MAP_SIZE, MAP_SIZE),
+        encode=grid_map,
+        encode_codes=grid_map_codes,
+        description="6 m egocentric grid map (map-based baseline, Chen et al.)",
+        is_map=True,
+    ),
+    "sensor": Encoder(
+        name="sensor", frame_shape=(N_BEAMS,), encode=raw, description="raw normalised scan (Fan et al.)"
+    ),
+    "angular": Encoder(
+        name="angular",
+        frame_shape=(N_SECTORS,),
+        encode=angular,
+        description="48 down-sampled ranges, normalised",
+    ),
+}
+"""Observation methods by name: ``logmap``, ``gridmap``, ``sensor``, ``angular``."""
+
+
+def get_encoder(method: str) -> Encoder:
+    """The registered encoder for ``method``; a KeyError names the known methods."""
+    try:
+        return ENCODERS[method]
+    except KeyError:
+        raise KeyError(f"unknown observation method {method!r}; known: {', '.join(ENCODERS)}") from None
+
+
+class ObservationBuilder:
+    """Per-robot observations of one world: encoder frames stacked over time plus goal features.
+
+    ``reset(scans, poses, goals)`` starts every robot's episode (its stack filled with the first
+    frame); ``__call__(scans, poses, goals, reset_mask=None)`` appends the new frame (robots in
+    ``reset_mask``, e.g. respawned ones, start a fresh stack). Both return
+    ``{"frames": (N, n_frames, *frame_shape) float32 (oldest first), "goal": (N, 3) float32}``.
+    scans ``(N, 960)`` m, poses ``(N, 3)`` (x, y, theta), goals ``(N, 2)``, world frame.
+    """
+
+    def __init__(self, method: str, n_robots: int, n_frames: int = N_FRAMES):
+        self.encoder = get_encoder(method)
+        self.method = method
+        self.n_robots = int(n_robots)
+        self.n_frames = int(n_frames)
+        self.stack = FrameStack(self.n_frames)
+
+    @property
+    def observation_space(self) -> spaces.Dict:
+        """One robot's observation space (see `Encoder.observation_space`)."""
+        return self.encoder.observation_space(self.n_frames)
+
+    def _frames(self, scans: np.ndarray) -> np.ndarray:
+        scans = np.asarray(scans)
+        if scans.shape[0] != self.n_robots:
+            raise ValueError(f"expected scans for {self.n_robots} robots, got shape {scans.shape}")
+        return self.encoder.encode(scans)
+
+    def reset(self, scans: np.ndarray, poses: np.ndarray, goals: np.ndarray) -> dict[str, np.ndarray]:
+        """Observations at an episode start (every robot's stack = its first frame, repeated)."""
+        frames = self.stack.reset(self._frames(scans))
+        return {"frames": frames, "goal": goal_features(poses, goals)}
+
+    def __call__(
+        self, scans: np.ndarray, poses: np.ndarray, goals: np.ndarray, reset_mask: np.ndarray | None = None
+    ) -> dict[str, np.ndarray]:
+        """Observations after a step; the first call without `reset` acts as a reset."""
+        frames = self.stack.push(self._frames(scans), reset_mask)
+        return {"frames": frames, "goal": goal_features(poses, goals)}

@@ -1,0 +1,196 @@
+"""Cartesian logarithmic map: the log-polar ring image warped around the robot (paper, Fig. 1c).
+
+Pipeline: scans ``(N, 960)`` -> `downsample` ``(N, 48)`` -> `log_polar_rings` ``(N, 48, 48)``
+(sector x ring) -> 48 x 48 Cartesian image, robot at the centre, heading up.
+
+The warp is OpenCV's linear-polar inverse transform (the paper's "linear-polar inverse transformation
+tool in OpenCV"), called as::
+
+    cv2.warpPolar(polar - 0.5, dsize=(48, 48), center=(23.5, 23.5), maxRadius=24.0,
+                  flags=cv2.INTER_NEAREST | cv2.WARP_POLAR_LINEAR | cv2.WARP_INVERSE_MAP
+                        | cv2.WARP_FILL_OUTLIERS) + 0.5
+
+where ``polar`` (`polar_image`) is a full-circle source image of ``POLAR_ROWS = 96 * m`` angle rows by
+48 ring columns. OpenCV's conventions for that source (checked in the tests): row ``j`` is the screen
+angle ``phi = 2 pi j / POLAR_ROWS`` measured from the image +x axis (to the right) towards +y (down),
+i.e. clockwise on screen, wrapping around; column ``c`` is the radius ``c * maxRadius / 48`` pixels;
+both are sampled at the nearest row / column. Heading up means bearing ``beta`` (robot frame,
+counter-clockwise) sits at ``phi = 3 pi / 2 - beta``: the heading at the top, the robot's left
+(sector 47) on the image's left, its right (sector 0) on the image's right. The 48 sectors of 3.75
+degrees keep their true bearings and fill the front (upper) half; the rear half is 0.5 (unknown).
+Each sector is written on ``m = ANGULAR_OVERSAMPLE`` (5) consecutive rows so that the nearest-row
+sampling shifts the sector edges by only half a row (3.75 / (2 m) = 0.375 degrees, clockwise)
+instead of half a sector (1.875 degrees with one row per sector).
+The constant border (0 after the -0.5 shift, i.e. 0.5) fills pixels outside the disc.
+
+INTER_NEAREST, not LINEAR: every pixel keeps one of the three map values (so maps store as uint8
+codes 0/1/2 and the warp is an exact lookup table), and a one-ring obstacle is not blurred to 0.75 /
+0.25 against its free and unknown neighbours.
+
+Pixel <-> (bearing, ring) mapping of the 48 x 48 result (row ``i`` from the top, column ``j`` from the
+left): the robot sits at pixel coordinates (23.5, 23.5), the shared corner of the four centre pixels.
+Pixel (i, j) is at ``x = 23.5 - i`` pixels forward and ``y = 23.5 - j`` pixels to the left, radius
+``rho = hypot(x, y)`` px, bearing ``beta = atan2(y, x)``. It shows
+
+* ring ``k = round(rho / 0.5)`` (48 rings over 24 px: 0.5 px per ring; ring k spans metric distances
+  ``[f(gk), f(g(k+1)))``, so a pixel at radius rho px sees about ``e^(2 g rho) - 1`` metres;
+  ``rho >= 23.75`` px rounds to ring 48, outside the disc -> 0.5),
+* sector ``s = floor(round(m (beta + pi/2) / (pi/48)) / m)`` (rear half, s outside 0..47 -> 0.5),
+
+with OpenCV's float32 angle and radius and its rounding deciding pixels on an edge. The map used in
+training (`log_map`, `rings_to_log_map`) is a lookup table pixel -> (sector, ring) or -> 0.5, derived
+once by warping an index image with exactly the call above, so it equals warpPolar bit for bit
+(tested); `pixel_sector_ring` returns that table.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import cv2
+import numpy as np
+
+from ._conventions import CODE_UNKNOWN, MAP_SIZE, MAX_RANGE, N_RINGS, N_SECTORS, UNKNOWN
+from .scan import downsample, log_polar_ring_codes, log_polar_rings
+
+ANGULAR_OVERSAMPLE = 5
+"""Source rows per sector (m): sector edges are off their true bearing by at most 3.75 / (2 m) deg."""
+
+POLAR_ROWS = 2 * N_SECTORS * ANGULAR_OVERSAMPLE
+"""Angle rows of the full-circle warpPolar source image (the front half holds the 48 sectors)."""
+
+CENTER = (MAP_SIZE / 2 - 0.5, MAP_SIZE / 2 - 0.5)
+"""warpPolar centre (x, y) in pixels: the middle of the 48 x 48 image."""
+
+MAX_RADIUS = MAP_SIZE / 2
+"""warpPolar maxRadius in pixels: the disc of rings inscribes the image."""
+
+WARP_FLAGS = cv2.INTER_NEAREST | cv2.WARP_POLAR_LINEAR | cv2.WARP_INVERSE_MAP | cv2.WARP_FILL_OUTLIERS
+"""warpPolar flags (see the module docstring for the choice of INTER_NEAREST)."""
+
+
+def row_sectors() -> np.ndarray:
+    """``(POLAR_ROWS,)`` int: the sector shown on each source row, -1 for the rear half.
+
+    Row j has screen angle ``phi_j = 2 pi j / POLAR_ROWS`` (clockwise from the right), i.e. bearing
+    ``beta_j = 3 pi / 2 - phi_j``; it shows the sector containing ``beta_j`` (half-open sectors
+    ``[-pi/2 + s pi/48, -pi/2 + (s+1) pi/48)``), computed in exact integer arithmetic.
+    """
+    m = ANGULAR_OVERSAMPLE
+    j = np.arange(POLAR_ROWS)
+    j = np.where(j == 0, POLAR_ROWS, j)  # row 0 is phi = 2 pi, bearing -pi/2: sector 0
+    s = (POLAR_ROWS - j) // m
+    return np.where(s < N_SECTORS, s, -1)
+
+
+def polar_image(rings: np.ndarray) -> np.ndarray:
+    """Ring images ``(N, 48, 48)`` (sector x ring) -> warpPolar sources ``(N, POLAR_ROWS, 48)`` float32.
+
+    Rows follow OpenCV's angle convention (see `row_sectors`); rear rows are 0.5.
+    """
+    rings = np.asarray(rings, dtype=np.float32)
+    rs = row_sectors()
+    out = rings[:, np.maximum(rs, 0), :]
+    out[:, rs < 0, :] = UNKNOWN
+    return out
+
+
+def log_map_warppolar(rings: np.ndarray) -> np.ndarray:
+    """Reference path: `polar_image` then one ``cv2.warpPolar`` call per robot (exact call in the module
+    docstring). ``(N, 48, 48)`` rings -> ``(N, 48, 48)`` float32 log maps. Slower than `rings_to_log_map`,
+    which equals it exactly; kept for tests, figures and the benchmark.
+    """
+    src = polar_image(rings) - np.float32(UNKNOWN)
+    out = np.empty((src.shape[0], MAP_SIZE, MAP_SIZE), dtype=np.float32)
+    for n in range(src.shape[0]):
+        out[n] = cv2.warpPolar(src[n], (MAP_SIZE, MAP_SIZE), CENTER, MAX_RADIUS, WARP_FLAGS)
+    out += np.float32(UNKNOWN)
+    return out
+
+
+@lru_cache(maxsize=1)
+def _table() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Derive pixel -> (sector, ring) by warping an index image with the same warpPolar call."""
+    idx = np.arange(1, POLAR_ROWS * N_RINGS + 1, dtype=np.float32).reshape(POLAR_ROWS, N_RINGS)
+    warped = cv2.warpPolar(idx, (MAP_SIZE, MAP_SIZE), CENTER, MAX_RADIUS, WARP_FLAGS)
+    code = np.rint(warped).astype(np.int64) - 1  # -1: outside the disc (constant border 0)
+    if not np.array_equal(code + 1, warped):  # pragma: no cover - would mean the warp interpolated
+        raise RuntimeError("warpPolar did not sample the index image at whole pixels")
+    row = np.where(code >= 0, code // N_RINGS, 0)
+    ring = np.where(code >= 0, code % N_RINGS, -1)
+    sector = np.where(code >= 0, row_sectors()[row], -1)
+    fixed = (sector < 0) | (ring < 0)
+    sector = np.where(fixed, -1, sector)
+    ring = np.where(fixed, -1, ring)
+    # flat source index into rings.reshape(N, 48 * 48) plus one sentinel column holding 0.5
+    src = np.where(fixed, N_SECTORS * N_RINGS, sector * N_RINGS + ring).reshape(-1)
+    for a in (sector, ring, src):
+        a.setflags(write=False)
+    return sector, ring, src
+
+
+def pixel_sector_ring() -> tuple[np.ndarray, np.ndarray]:
+    """The lookup table: ``(48, 48)`` int arrays (sector, ring) shown by each pixel, -1 where 0.5."""
+    sector, ring, _ = _table()
+    return sector, ring
+
+
+def pixel_geometry() -> tuple[np.ndarray, np.ndarray]:
+    """Ideal geometry of each log-map pixel centre: ``(48, 48)`` bearing (rad, robot frame, CCW from
+    the heading) and radius (pixels from the robot). See the module docstring."""
+    i, j = np.mgrid[0:MAP_SIZE, 0:MAP_SIZE].astype(np.float64)
+    x = CENTER[1] - i
+    y = CENTER[0] - j
+    return np.arctan2(y, x), np.hypot(x, y)
+
+
+def _apply_table(rings: np.ndarray, fill) -> np.ndarray:
+    n = rings.shape[0]
+    if rings.shape[1:] != (N_SECTORS, N_RINGS):
+        raise ValueError(f"rings must be (N, {N_SECTORS}, {N_RINGS}), got shape {rings.shape}")
+    flat = np.empty((n, N_SECTORS * N_RINGS + 1), dtype=rings.dtype)
+    flat[:, :-1] = rings.reshape(n, N_SECTORS * N_RINGS)
+    flat[:, -1] = fill
+    return flat.take(_table()[2], axis=1).reshape(n, MAP_SIZE, MAP_SIZE)
+
+
+def pixel_points(max_range: float = MAX_RANGE) -> np.ndarray:
+    """Robot-frame point each log-map pixel stands for: ``(48, 48, 2)`` float64 (x ahead, y left) in
+    metres, at the pixel's bearing (`pixel_geometry`) and the middle of the ring it shows
+    (`pixel_sector_ring`, bounds `ring_bounds`); NaN for the fixed (0.5) pixels. Used to count how
+    many pixels an object covers."""
+    from .scan import ring_bounds
+
+    beta, _ = pixel_geometry()
+    _, ring = pixel_sector_ring()
+    b = ring_bounds(N_RINGS, max_range)
+    k = np.maximum(ring, 0)
+    dist = np.where(ring >= 0, 0.5 * (b[k] + b[k + 1]), np.nan)
+    return np.stack([dist * np.cos(beta), dist * np.sin(beta)], axis=-1)
+
+
+def rings_to_log_map(rings: np.ndarray) -> np.ndarray:
+    """Warp ring images ``(N, 48, 48)`` (sector x ring, any float values) to ``(N, 48, 48)`` float32 log
+    maps with the lookup table; equals `log_map_warppolar` exactly."""
+    return _apply_table(np.asarray(rings, dtype=np.float32), UNKNOWN)
+
+
+def log_map(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
+    """Logarithmic map (paper's o_l): ``(N, 960)`` ranges in metres -> ``(N, 48, 48)`` float32 in
+    {0.0 free, 1.0 obstacle, 0.5 unknown}; robot at the centre, heading up (row 0 = ahead), the
+    robot's left on the left; front half = the 48 sectors at their true bearings, rear half and
+    pixels outside the disc 0.5.
+
+    Pixel (row i, column j) <-> (bearing, ring): with ``x = 23.5 - i`` (px ahead), ``y = 23.5 - j``
+    (px left), ``rho = hypot(x, y)``, ``beta = atan2(y, x)``, the pixel shows ring ``round(2 rho)``
+    (0.5 px per ring; ring k = distances ``[e^(gk) - 1, e^(g(k+1)) - 1)`` m) of sector
+    ``floor(round(5 (beta + pi/2) / (pi/48)) / 5)``; 0.5 where that sector is outside 0..47 (rear)
+    or the ring is 48 (rho >= 23.75 px). Exact table: `pixel_sector_ring`; details: module docstring.
+    """
+    return rings_to_log_map(log_polar_rings(downsample(scans), N_RINGS, max_range))
+
+
+def log_map_codes(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
+    """`log_map` as uint8 codes (0 free, 1 obstacle, 2 unknown), ``(N, 48, 48)``, for compact buffers."""
+    rings = log_polar_ring_codes(downsample(scans), N_RINGS, max_range)
+    return _apply_table(rings, np.uint8(CODE_UNKNOWN))
