@@ -1,0 +1,94 @@
+"""The `lognav` command: scenarios, demo, bench, render-obs (more subcommands arrive with their issues)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def _cmd_scenarios(args) -> int:
+    from lognav.scenarios.schema import available_scenarios, load_scenario
+
+    rows = [load_scenario(n) for n in available_scenarios()]
+    print(f"{'name':22s} {'robots':>6s} {'obstacles':>9s} {'time limit':>10s}  description")
+    for sc in rows:
+        print(f"{sc.name:22s} {sc.n_robots:6d} {sc.n_obstacles:9d} {sc.time_limit:9.0f}s  {sc.description}")
+    return 0
+
+
+def _cmd_demo(args) -> int:
+    from lognav.eval.demo import run_scripted_episode
+
+    r = run_scripted_episode(args.scenario, args.seed, args.out)
+    print(
+        f"{r['scenario']} seed {r['seed']}: goal-seek controller, {r['steps']} steps: arrived {r['arrived']}, "
+        f"collided {r['collided']}, timed out {r['timed_out']} of {r['robots']} robots"
+    )
+    print(f"wrote {r['gif']}\nwrote {r['png']}")
+    return 0
+
+
+def _cmd_bench(args) -> int:
+    if args.what == "sim":
+        from lognav.sim.bench import bench_sim, format_bench
+
+        r = bench_sim(args.scenario, args.steps, args.seed)
+        print(json.dumps(r) if args.json else format_bench(r))
+    elif args.what == "sensing":
+        from lognav.sensing.bench import run
+
+        run(as_json=args.json)
+    return 0
+
+
+def _cmd_render_obs(args) -> int:
+    from lognav.sensing.figure import render_obs
+
+    print(f"wrote {render_obs(args.scenario, args.seed, args.robot, args.out)}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="lognav", description=__doc__)
+    sub = p.add_subparsers(dest="cmd", required=True)
+
+    s = sub.add_parser("scenarios", help="list the shipped scenarios")
+    s.set_defaults(fn=_cmd_scenarios)
+
+    s = sub.add_parser("demo", help="scripted goal-seek episode: writes a GIF and a trajectory PNG")
+    s.add_argument("--scenario", default="circle2", help="scenario name or YAML path")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--out", default="demo", help="output directory")
+    s.set_defaults(fn=_cmd_demo)
+
+    s = sub.add_parser("bench", help="speed benchmarks (steps/s, maps/s)")
+    s.add_argument("what", choices=["sim", "sensing"])
+    s.add_argument("--scenario", default="circle2", help="(sim) scenario name or YAML path")
+    s.add_argument("--steps", type=int, default=5000, help="(sim) timed steps")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--json", action="store_true", help="print one JSON object")
+    s.set_defaults(fn=_cmd_bench)
+
+    s = sub.add_parser("render-obs", help="Fig. 1: a robot's raw scan, grid map and log map side by side")
+    s.add_argument("--scenario", default="crowd")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--robot", type=int, default=0)
+    s.add_argument("--out", default="fig1.png")
+    s.set_defaults(fn=_cmd_render_obs)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    from lognav.scenarios.schema import ScenarioError
+
+    try:
+        return args.fn(args)
+    except ScenarioError as e:
+        print(f"lognav: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
