@@ -25,7 +25,7 @@ from lognav.sim.constants import (
     W_MAX,
 )
 from lognav.sim.generate import EpisodeSampler, StaticLayout
-from lognav.sim.lidar import cast_scans
+from lognav.sim.lidar import _ANGLE_FIRST, _ANGLE_STEP, BEAM_COS, BEAM_SIN, _cast_all
 from lognav.sim.pedestrians import Pedestrians
 from lognav.sim.physics import advance
 
@@ -90,6 +90,7 @@ class World:
         self.rng = np.random.default_rng(seed)
         self.scans = np.full((self.n, N_BEAMS), MAX_RANGE, dtype=np.float32)
         self._skip = np.arange(self.n, dtype=np.int64)
+        self._robot_discs = np.full((self.n, 3), self.radius)
         self._robot_sub_steps = max(1, math.ceil(V_MAX * dt / SUB_STEP_LENGTH - 1e-9))
         self.reset(seed)
 
@@ -155,7 +156,7 @@ class World:
 
     def geometry(self) -> Geometry:
         """Copies of what the lidar sees now (also what plots draw)."""
-        return Geometry(self.layout.circles.copy(), self.layout.segments.copy(), self._discs())
+        return Geometry(self.layout.circles.copy(), self.layout.segments.copy(), self._discs().copy())
 
     # -- dynamics ------------------------------------------------------------------------------------
     def clip_actions(self, actions) -> np.ndarray:
@@ -237,22 +238,29 @@ class World:
 
     # -- sensing -------------------------------------------------------------------------------------
     def _discs(self) -> np.ndarray:
-        robots = np.empty((self.n, 3))
-        robots[:, :2] = self.poses[:, :2]
-        robots[:, 2] = self.radius
+        """`(N + P', 3)` robot discs (row i = robot i) then the P' pedestrians present now."""
+        buf = self._robot_discs
+        buf[:, :2] = self.poses[:, :2]
+        if not self.pedestrians.p:
+            return buf
         peds = self.pedestrians.discs[self.pedestrians.visible]
-        return np.concatenate([robots, peds]) if peds.shape[0] else robots
+        return np.concatenate([buf, peds]) if peds.shape[0] else buf
 
     def _cast(self) -> None:
-        cast_scans(
+        lay = self.layout
+        _cast_all(
             self.poses,
-            self.layout.circles,
-            self.layout.segments,
+            lay.circles,
+            lay.segments,
+            lay.walls.shape[0],
             self._discs(),
             self._skip,
+            BEAM_COS,
+            BEAM_SIN,
+            _ANGLE_FIRST,
+            _ANGLE_STEP,
             self.max_range,
-            out=self.scans,
-            n_two_sided=self.layout.walls.shape[0],
+            self.scans,
         )
         lid = self.scenario.lidar
         if lid.noise_std > 0:  # on returns only: a miss stays a miss
