@@ -13,10 +13,12 @@ from typing import Annotated, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from lognav.errors import LognavError
+
 SCENARIO_DIR = Path(__file__).resolve().parent
 
 
-class ScenarioError(ValueError):
+class ScenarioError(LognavError, ValueError):
     """A scenario file that cannot be used; the message names the file, the field and the reason."""
 
 
@@ -148,6 +150,9 @@ class Robots(_Strict):
     goals: list[Point] | None = None
     min_separation: float = Field(default=0.6, ge=0, description="between robot starts and between goals (m)")
     min_goal_distance: float = Field(default=1.0, ge=0, description="minimum start-goal distance (m)")
+    max_goal_distance: float = Field(
+        default=float("inf"), gt=0, description="maximum start-goal distance (m)"
+    )
     obstacle_clearance: float = Field(
         default=0.2, ge=0, description="gap robot disc - obstacle at start/goal"
     )
@@ -172,6 +177,8 @@ class Robots(_Strict):
             _check_range(self.radius)
             if self.radius[0] <= 0:
                 raise ValueError("circle radius must be > 0")
+        if self.min_goal_distance > self.max_goal_distance:
+            raise ValueError("min_goal_distance must be <= max_goal_distance")
         if self.placement == "fixed" and len(self.starts) != len(self.goals):
             raise ValueError(f"{len(self.starts)} starts but {len(self.goals)} goals")
         return self

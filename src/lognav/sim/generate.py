@@ -202,7 +202,7 @@ class EpisodeSampler:
     def _valid(self, layout, start, goal, other_starts, other_goals) -> bool:
         r = self.sc.robots
         need = self.radius + r.obstacle_clearance
-        if np.hypot(*(goal - start)) < r.min_goal_distance:
+        if not (r.min_goal_distance <= np.hypot(*(goal - start)) <= r.max_goal_distance):
             return False
         if len(other_starts) and np.min(np.hypot(*(np.asarray(other_starts) - start).T)) < self.min_sep:
             return False
