@@ -1,0 +1,125 @@
+"""Checkpoint files: atomic writes, validated loads, and the `Policy` object evaluation and deployment use.
+
+A checkpoint is a `torch.save` of a plain dict (loadable with `weights_only=True`):
+  format "lognav-policy-v1", method, frame_shape, n_frames, channels, model (state_dict), and for
+  training checkpoints also config (dict), epoch, optimizers, rng, stats.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from lognav.errors import LognavError
+from lognav.policy.actions import to_command
+from lognav.policy.networks import METHODS, ActorCritic
+
+FORMAT = "lognav-policy-v1"
+
+
+class CheckpointError(LognavError, ValueError):
+    """A checkpoint that is missing or unusable; the message names the path and the problem."""
+
+
+def atomic_torch_save(obj, path: str | Path) -> Path:
+    """`torch.save` to a temporary file beside `path`, fsync, then rename over it (never a torn file)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    with open(tmp, "wb") as f:
+        torch.save(obj, f)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+    return path
+
+
+def model_record(model: ActorCritic) -> dict:
+    return {
+        "format": FORMAT,
+        "method": model.method,
+        "frame_shape": list(model.frame_shape),
+        "n_frames": model.n_frames,
+        "channels": list(model.channels),
+        "model": model.state_dict(),
+    }
+
+
+def build_model(record: dict) -> ActorCritic:
+    model = ActorCritic(
+        record["method"], tuple(record["frame_shape"]), record["n_frames"], tuple(record["channels"])
+    )
+    model.load_state_dict(record["model"])
+    return model
+
+
+def read_checkpoint(path: str | Path) -> dict:
+    """Load and validate a checkpoint dict; raises CheckpointError naming the path and the problem."""
+    p = Path(path)
+    if not p.is_file():
+        raise CheckpointError(f"{p}: checkpoint not found")
+    try:
+        rec = torch.load(p, map_location="cpu", weights_only=True)
+    except Exception as e:  # torch raises many kinds on truncated or foreign files
+        raise CheckpointError(
+            f"{p}: not a readable checkpoint ({type(e).__name__}: {str(e)[:200]})"
+        ) from None
+    if not isinstance(rec, dict) or rec.get("format") != FORMAT:
+        raise CheckpointError(f"{p}: not a lognav checkpoint (expected format '{FORMAT}')")
+    missing = [k for k in ("method", "frame_shape", "n_frames", "channels", "model") if k not in rec]
+    if missing:
+        raise CheckpointError(f"{p}: checkpoint lacks {', '.join(missing)}")
+    if rec["method"] not in METHODS:
+        raise CheckpointError(f"{p}: unknown method '{rec['method']}'")
+    return rec
+
+
+class Policy:
+    """A trained policy for inference: `act(obs) -> (N, 2)` float32 (v, w) commands within the limits.
+
+    obs: `{"frames": (N, n_frames, *frame_shape) float32, "goal": (N, 3) float32}` as built by
+    `lognav.sensing.ObservationBuilder(policy.method, N, policy.n_frames)`.
+    """
+
+    def __init__(self, model: ActorCritic, source: str = ""):
+        self.model = model.eval()
+        self.method = model.method
+        self.n_frames = model.n_frames
+        self.frame_shape = model.frame_shape
+        self.source = source
+
+    @torch.no_grad()
+    def act(
+        self, obs: dict, deterministic: bool = True, rng: np.random.Generator | None = None
+    ) -> np.ndarray:
+        frames = torch.as_tensor(np.asarray(obs["frames"], dtype=np.float32))
+        goal = torch.as_tensor(np.asarray(obs["goal"], dtype=np.float32))
+        if frames.shape[0] == 0:
+            return np.zeros((0, 2), np.float32)
+        mean = self.model.actor(frames, goal).numpy()
+        if not deterministic:
+            rng = rng or np.random.default_rng()
+            mean = (
+                mean + rng.standard_normal(mean.shape).astype(np.float32) * self.model.log_std.exp().numpy()
+            )
+        return to_command(mean)
+
+
+def load_policy(path: str | Path) -> Policy:
+    """The policy of a `.pt` checkpoint (training or shipped), on the CPU, in eval mode."""
+    p = Path(path)
+    if p.suffix == ".onnx":
+        raise CheckpointError(
+            f"{p}: ONNX policies are loaded by lognav.deploy (deployment issue), not load_policy"
+        )
+    rec = read_checkpoint(p)
+    try:
+        model = build_model(rec)
+    except Exception as e:
+        raise CheckpointError(
+            f"{p}: weights do not fit the network ({type(e).__name__}: {str(e)[:200]})"
+        ) from None
+    return Policy(model, str(p))
