@@ -39,6 +39,35 @@ def _cmd_bench(args) -> int:
         from lognav.sensing.bench import run
 
         run(as_json=args.json)
+    elif args.what == "train":
+        from lognav.train.bench import DEFAULT_CONFIG, bench_train, format_bench
+
+        r = bench_train(args.config or DEFAULT_CONFIG, args.epochs, args.workers)
+        print(json.dumps(r) if args.json else format_bench(r))
+    return 0
+
+
+def _cmd_train(args) -> int:
+    from lognav.train import Trainer, load_config
+
+    overrides = {
+        "epochs": args.epochs,
+        "workers": args.workers,
+        "backend": args.backend,
+        "address": args.address,
+    }
+    if args.resume:
+        trainer = Trainer.resume(args.resume, **overrides)
+        print(f"resuming {args.resume} at epoch {trainer.epoch}")
+    else:
+        if not args.config:
+            raise SystemExit("lognav train: give --config FILE or --resume RUN_DIR")
+        cfg = load_config(args.config, **overrides)
+        out = args.out or f"runs/{cfg.name}"
+        trainer = Trainer(cfg, out)
+        print(f"training {cfg.name} ({cfg.method}) into {out}")
+    row = trainer.train()
+    print(f"done: epoch {row.get('epoch', trainer.epoch)}, best test reach rate {trainer.best_reach:.3f}")
     return 0
 
 
@@ -62,8 +91,23 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--out", default="demo", help="output directory")
     s.set_defaults(fn=_cmd_demo)
 
-    s = sub.add_parser("bench", help="speed benchmarks (steps/s, maps/s)")
-    s.add_argument("what", choices=["sim", "sensing"])
+    s = sub.add_parser("train", help="train a policy with PPO/DPPO from a config file")
+    s.add_argument("--config", help="configs/<method>-<combo>.yaml")
+    s.add_argument("--out", help="run directory (default runs/<name>)")
+    s.add_argument("--epochs", type=int, help="train until this many epochs in total")
+    s.add_argument("--workers", type=int, help="rollout worker processes (0: in the learner process)")
+    s.add_argument("--backend", choices=["local", "ray"])
+    s.add_argument("--address", help="Ray cluster address (with --backend ray)")
+    s.add_argument(
+        "--resume", metavar="RUN_DIR", help="continue the run in RUN_DIR from its latest checkpoint"
+    )
+    s.set_defaults(fn=_cmd_train)
+
+    s = sub.add_parser("bench", help="speed benchmarks (steps/s, maps/s, training samples/s)")
+    s.add_argument("what", choices=["sim", "sensing", "train"])
+    s.add_argument("--config", help="(train) config to time, default configs/logmap-comb1.yaml")
+    s.add_argument("--epochs", type=int, default=3, help="(train) epochs to run")
+    s.add_argument("--workers", type=int, help="(train) override the config's workers")
     s.add_argument("--scenario", default="circle2", help="(sim) scenario name or YAML path")
     s.add_argument("--steps", type=int, default=5000, help="(sim) timed steps")
     s.add_argument("--seed", type=int, default=0)
@@ -81,11 +125,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    from lognav.scenarios.schema import ScenarioError
+    from lognav.errors import LognavError
 
     try:
         return args.fn(args)
-    except ScenarioError as e:
+    except LognavError as e:
         print(f"lognav: {e}", file=sys.stderr)
         return 2
 

@@ -1,0 +1,138 @@
+"""Training configuration: one YAML file fully describes a run (saved into its run directory).
+
+Paper values (Table I) are the defaults where the paper gives them; the rest are our choices, each with
+its reason in the field description.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from lognav.errors import LognavError
+
+
+class ConfigError(LognavError, ValueError):
+    """A training config that cannot be used; the message names the file, the field and the reason."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class WorldSpec(_Strict):
+    scenario: str = Field(description="scenario name or YAML path")
+    worlds: int = Field(default=1, ge=1, description="parallel copies of this world")
+
+
+class Curriculum(_Strict):
+    """Two-stage curriculum (paper, Comb2): `early` worlds until `switch_epoch`, then `scenarios`."""
+
+    switch_epoch: int = Field(ge=0)
+    early: list[WorldSpec] = Field(min_length=1)
+
+
+class TrainConfig(_Strict):
+    name: str = Field(description="run name (default: the config file's stem)")
+    method: Literal["logmap", "gridmap", "sensor", "angular"]
+    scenarios: list[WorldSpec] = Field(
+        min_length=1, description="Comb1 = crowd + circle, Comb2 = crowd + narrow"
+    )
+    curriculum: Curriculum | None = None
+    respawn: bool = Field(
+        default=True, description="finished robots get a new start/goal (more samples/step)"
+    )
+    seed: int = 0
+    epochs: int = Field(default=800, ge=1, description="paper: about 800")
+    steps_per_epoch: int = Field(
+        default=2000, ge=1, description="robot transitions per epoch (Table I: 2000)"
+    )
+    lr_policy: float = Field(default=3e-4, gt=0, description="Table I")
+    lr_value: float = Field(default=1e-3, gt=0, description="Table I")
+    gamma: float = Field(default=0.99, gt=0, le=1, description="Table I")
+    lam: float = Field(default=0.95, ge=0, le=1, description="GAE lambda, Table I")
+    clip: float = Field(default=0.2, gt=0, description="PPO clip ratio, Table I")
+    update_epochs: int = Field(default=4, ge=1, description="ours: passes over each epoch's batch")
+    minibatch_size: int = Field(default=500, ge=1, description="ours: 4 minibatches of the 2000 samples")
+    ent_coef: float = Field(default=0.0, ge=0, description="ours: the learned log-std explores enough")
+    max_grad_norm: float = Field(default=0.5, gt=0, description="ours: per network")
+    norm_adv: bool = Field(default=True, description="ours: advantages normalised per minibatch")
+    target_kl: float | None = Field(
+        default=0.03, description="ours: stop the update passes early past this KL"
+    )
+    reward_scale: float = Field(
+        default=0.01, gt=0, description="ours: rewards x0.01 for learning (logs unscaled)"
+    )
+    log_std_init: float = Field(default=-0.5, description="ours: initial std 0.61 in raw-action units")
+    channels: list[int] = Field(
+        default=[16, 32, 64], min_length=3, max_length=3, description="map conv widths"
+    )
+    n_frames: int = Field(default=3, ge=1, description="paper: 3")
+    workers: int = Field(default=2, ge=0, description="rollout processes (0: collect in the learner process)")
+    backend: Literal["local", "ray"] = "local"
+    address: str | None = Field(
+        default=None, description="Ray cluster address (backend ray); None: local Ray"
+    )
+    threads: int = Field(default=2, ge=1, description="torch threads of the learner")
+    eval_every: int = Field(default=20, ge=1, description="paper: test every 20 epochs")
+    eval_episodes: int = Field(default=20, ge=0, description="paper: 20 test episodes")
+    eval_scenarios: list[str] | None = Field(default=None, description="default: the training scenarios")
+    checkpoint_every: int = Field(default=1, ge=1, description="epochs between 'latest' checkpoints")
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.minibatch_size > self.steps_per_epoch:
+            raise ValueError(f"minibatch_size {self.minibatch_size} > steps_per_epoch {self.steps_per_epoch}")
+        return self
+
+    @property
+    def eval_names(self) -> list[str]:
+        return self.eval_scenarios or [w.scenario for w in self.scenarios]
+
+    def worlds_for_epoch(self, epoch: int) -> list[WorldSpec]:
+        if self.curriculum is not None and epoch < self.curriculum.switch_epoch:
+            return self.curriculum.early
+        return self.scenarios
+
+
+def load_config(path: str | Path, **overrides) -> TrainConfig:
+    """Read and validate a config file; `overrides` (not None) replace fields. Raises ConfigError."""
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(f"{p}: config file not found")
+    try:
+        data = yaml.safe_load(p.read_text())
+    except yaml.YAMLError as e:
+        raise ConfigError(f"{p}: invalid YAML: {e}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"{p}: expected a mapping of fields at the top level")
+    data.setdefault("name", p.stem)
+    data.update({k: v for k, v in overrides.items() if v is not None})
+    return validate_config(data, str(p))
+
+
+def validate_config(data: dict, source: str = "<config>") -> TrainConfig:
+    try:
+        cfg = TrainConfig.model_validate(data)
+    except ValidationError as e:
+        lines = []
+        for err in e.errors():
+            loc = ".".join(str(x) for x in err["loc"]) or "<top level>"
+            lines.append(f"{source}: field '{loc}': {err['msg'].removeprefix('Value error, ')}")
+        raise ConfigError("\n".join(lines)) from None
+    from lognav.scenarios.schema import ScenarioError, resolve_path
+
+    specs = cfg.scenarios + (cfg.curriculum.early if cfg.curriculum else [])
+    for name in [w.scenario for w in specs] + cfg.eval_names:
+        try:
+            resolve_path(name)
+        except ScenarioError as e:
+            raise ConfigError(f"{source}: field 'scenarios': {e}") from None
+    return cfg
+
+
+def save_config(cfg: TrainConfig, path: str | Path) -> None:
+    Path(path).write_text(yaml.safe_dump(cfg.model_dump(mode="json"), sort_keys=False))

@@ -1,0 +1,73 @@
+"""The PPO update (clipped surrogate, value regression), two optimizers as in Table I."""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+from torch import nn
+
+from lognav.policy.networks import ActorCritic
+
+
+class NonFiniteLossError(FloatingPointError):
+    """A loss became NaN or inf; the update is abandoned before any parameter changes."""
+
+
+def ppo_losses(model: ActorCritic, frames, goal, act, old_logp, adv, ret, clip: float):
+    """Per-minibatch losses: (policy loss, value loss, entropy, approx KL, clip fraction, ratio)."""
+    dist = model.dist(frames, goal)
+    logp = dist.log_prob(act).sum(-1)
+    log_ratio = logp - old_logp
+    ratio = log_ratio.exp()
+    pg = -torch.min(ratio * adv, ratio.clamp(1 - clip, 1 + clip) * adv).mean()
+    v_loss = 0.5 * (model.value(frames, goal) - ret).pow(2).mean()
+    ent = dist.entropy().sum(-1).mean()
+    with torch.no_grad():
+        kl = ((ratio - 1) - log_ratio).mean()
+        clipfrac = ((ratio - 1).abs() > clip).float().mean()
+    return pg, v_loss, ent, kl, clipfrac, ratio
+
+
+def ppo_update(model, pi_opt, v_opt, batch: dict, cfg, rng: np.random.Generator) -> dict:
+    """`update_epochs` passes of minibatch SGD over `batch` (tensors); returns mean statistics.
+
+    Raises NonFiniteLossError (before stepping) if a loss is not finite.
+    """
+    n = batch["act"].shape[0]
+    stats = {"pi_loss": [], "v_loss": [], "entropy": [], "kl": [], "clipfrac": []}
+    for _ in range(cfg.update_epochs):
+        perm = torch.as_tensor(rng.permutation(n))
+        kls = []
+        for s in range(0, n, cfg.minibatch_size):
+            mb = perm[s : s + cfg.minibatch_size]
+            adv = batch["adv"][mb]
+            if cfg.norm_adv and adv.numel() > 1:
+                adv = (adv - adv.mean()) / (adv.std() + 1e-8)
+            pg, v_loss, ent, kl, clipfrac, _ = ppo_losses(
+                model,
+                batch["frames"][mb],
+                batch["goal"][mb],
+                batch["act"][mb],
+                batch["logp"][mb],
+                adv,
+                batch["ret"][mb],
+                cfg.clip,
+            )
+            loss = pg - cfg.ent_coef * ent + v_loss
+            if not torch.isfinite(loss):
+                raise NonFiniteLossError(
+                    f"non-finite loss (policy {pg.item():.4g}, value {v_loss.item():.4g}, entropy {ent.item():.4g})"
+                )
+            pi_opt.zero_grad(set_to_none=True)
+            v_opt.zero_grad(set_to_none=True)
+            loss.backward()
+            nn.utils.clip_grad_norm_(model.policy_parameters(), cfg.max_grad_norm)
+            nn.utils.clip_grad_norm_(model.value_parameters(), cfg.max_grad_norm)
+            pi_opt.step()
+            v_opt.step()
+            for k, v in zip(stats, (pg.detach(), v_loss.detach(), ent.detach(), kl, clipfrac), strict=True):
+                stats[k].append(v.item())
+            kls.append(float(kl))
+        if cfg.target_kl is not None and np.mean(kls) > cfg.target_kl:
+            break
+    return {k: float(np.mean(v)) for k, v in stats.items()}

@@ -1,0 +1,243 @@
+"""DPPO training loop: collect with the workers, update the shared policy, test, log, checkpoint.
+
+Run directory layout (everything a run needs to be understood and resumed):
+  config.yaml      the full config of the run
+  latest.pt        model + both optimizers + epoch + counters, written atomically every epoch
+  best.pt          the checkpoint with the best test reach rate so far
+  log.csv          one row per epoch (EpRet, ReachRate, losses, KL, entropy, samples/s, wall time, time split)
+  tb/              TensorBoard events
+Resume (`--resume RUN_DIR`) reloads latest.pt: the epoch count, the optimizers and the counters go on; the
+worlds restart from fresh episodes seeded by (seed, epoch).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from lognav.errors import LognavError
+from lognav.policy.checkpoint import atomic_torch_save, model_record, read_checkpoint
+from lognav.policy.networks import MAP_METHODS
+from lognav.sensing import from_codes
+from lognav.train.backends import make_backend
+from lognav.train.config import TrainConfig, save_config, validate_config
+from lognav.train.ppo import NonFiniteLossError, ppo_update
+from lognav.train.quick_eval import reach_rate
+from lognav.train.rollout import make_model
+
+LOG_FIELDS = [
+    "epoch",
+    "samples",
+    "EpRet",
+    "TrainReach",
+    "ReachRate",
+    "episodes",
+    "pi_loss",
+    "v_loss",
+    "entropy",
+    "kl",
+    "clipfrac",
+    "log_std_v",
+    "log_std_w",
+    "samples_per_s",
+    "wall_time",
+    "t_collect",
+    "t_update",
+    "t_eval",
+    "t_sim",
+    "t_encode",
+    "t_inference",
+]
+
+
+class TrainingError(LognavError, RuntimeError):
+    """Training stopped (e.g. a non-finite loss); the last good checkpoint is kept."""
+
+
+def assign_worlds(cfg: TrainConfig, epoch: int) -> list[list[str]]:
+    """Spread the epoch's worlds over max(1, workers) workers, round-robin."""
+    names = [w.scenario for w in cfg.worlds_for_epoch(epoch) for _ in range(w.worlds)]
+    n = max(1, cfg.workers)
+    return [names[i::n] or names[:1] for i in range(n)]
+
+
+class Trainer:
+    def __init__(self, cfg: TrainConfig, run_dir: str | Path, resume: bool = False):
+        self.cfg = cfg
+        self.run_dir = Path(run_dir)
+        self.run_dir.mkdir(parents=True, exist_ok=True)
+        torch.set_num_threads(cfg.threads)
+        torch.manual_seed(cfg.seed)
+        self.model = make_model(cfg.model_dump())
+        torch.set_flush_denormal(True)
+        self.pi_opt = torch.optim.Adam(self.model.policy_parameters(), lr=cfg.lr_policy)
+        self.v_opt = torch.optim.Adam(self.model.value_parameters(), lr=cfg.lr_value)
+        self.epoch = 0
+        self.samples = 0
+        self.wall = 0.0
+        self.best_reach = -1.0
+        self.last_reach = float("nan")
+        if resume:
+            self._load(self.run_dir / "latest.pt")
+        else:
+            save_config(cfg, self.run_dir / "config.yaml")
+        self.rng = np.random.default_rng([cfg.seed, self.epoch])
+
+    @classmethod
+    def resume(cls, run_dir: str | Path, **overrides) -> Trainer:
+        """Continue the run in `run_dir` from its latest checkpoint (overrides: e.g. epochs, workers)."""
+        import yaml
+
+        run_dir = Path(run_dir)
+        data = yaml.safe_load((run_dir / "config.yaml").read_text())
+        data.update({k: v for k, v in overrides.items() if v is not None})
+        return cls(validate_config(data, str(run_dir / "config.yaml")), run_dir, resume=True)
+
+    # -- checkpoints -------------------------------------------------------------------------------
+    def _record(self) -> dict:
+        rec = model_record(self.model)
+        rec.update(
+            config=self.cfg.model_dump(mode="json"),
+            epoch=self.epoch,
+            samples=self.samples,
+            wall_time=self.wall,
+            best_reach=self.best_reach,
+            last_reach=self.last_reach,
+            optimizers={"policy": self.pi_opt.state_dict(), "value": self.v_opt.state_dict()},
+        )
+        return rec
+
+    def _load(self, path: Path) -> None:
+        rec = read_checkpoint(path)
+        self.model.load_state_dict(rec["model"])
+        self.pi_opt.load_state_dict(rec["optimizers"]["policy"])
+        self.v_opt.load_state_dict(rec["optimizers"]["value"])
+        self.epoch, self.samples, self.wall = rec["epoch"], rec["samples"], rec["wall_time"]
+        self.best_reach, self.last_reach = rec["best_reach"], rec["last_reach"]
+
+    # -- one epoch ---------------------------------------------------------------------------------
+    def _batch(self, parts: list[dict]) -> dict:
+        frames = np.concatenate([p["frames"] for p in parts])
+        if self.cfg.method in MAP_METHODS:
+            frames = from_codes(frames)
+        b = {
+            "frames": frames,
+            **{k: np.concatenate([p[k] for p in parts]) for k in ("goal", "act", "logp", "adv", "ret")},
+        }
+        return {k: torch.as_tensor(v) for k, v in b.items()}
+
+    def _log_row(self, row: dict) -> None:
+        path = self.run_dir / "log.csv"
+        new = not path.exists()
+        with open(path, "a", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=LOG_FIELDS)
+            if new:
+                w.writeheader()
+            w.writerow({k: row.get(k, "") for k in LOG_FIELDS})
+        if self.tb is not None:
+            for k, v in row.items():
+                if k != "epoch" and isinstance(v, int | float) and math.isfinite(v):
+                    self.tb.add_scalar(k, v, row["epoch"])
+
+    def train(self, epochs: int | None = None, progress: bool = True) -> dict:
+        """Train until `epochs` (default cfg.epochs) epochs are done in total; returns the last log row."""
+        cfg = self.cfg
+        target = cfg.epochs if epochs is None else epochs
+        try:
+            from torch.utils.tensorboard import SummaryWriter
+
+            self.tb = SummaryWriter(str(self.run_dir / "tb"))
+        except ImportError:
+            self.tb = None
+        n_workers = max(1, cfg.workers)
+        per_worker = math.ceil(cfg.steps_per_epoch / n_workers)
+        assignment = assign_worlds(cfg, self.epoch)
+        seeds = [
+            int(s) for s in np.random.default_rng([cfg.seed, self.epoch, 1]).integers(2**31, size=n_workers)
+        ]
+        backend = make_backend(cfg, assignment, seeds)
+        row = {}
+        bar = tqdm(total=target, initial=self.epoch, desc=cfg.name, unit="epoch", disable=not progress)
+        try:
+            while self.epoch < target:
+                t_start = time.perf_counter()
+                new_assignment = assign_worlds(cfg, self.epoch)
+                if new_assignment != assignment:
+                    backend.set_worlds(new_assignment)
+                    assignment = new_assignment
+                state = {k: v.detach().clone() for k, v in self.model.state_dict().items()}
+                parts = backend.collect(state, per_worker)
+                t_collect = time.perf_counter() - t_start
+                t0 = time.perf_counter()
+                batch = self._batch(parts)
+                self.model.train()
+                try:
+                    stats = ppo_update(self.model, self.pi_opt, self.v_opt, batch, cfg, self.rng)
+                except NonFiniteLossError as e:
+                    raise TrainingError(
+                        f"{cfg.name}: epoch {self.epoch + 1}: {e}; stopped, {self.run_dir / 'latest.pt'} holds the "
+                        f"last good state (epoch {self.epoch})"
+                    ) from None
+                self.model.eval()
+                t_update = time.perf_counter() - t0
+                self.epoch += 1
+                n = int(batch["act"].shape[0])
+                self.samples += n
+                rets = np.concatenate([p["returns"] for p in parts])
+                outc = {k: sum(p["outcomes"][k] for p in parts) for k in ("arrived", "collided", "timeout")}
+                ended = sum(outc.values())
+                t_eval = 0.0
+                reach = float("nan")
+                if cfg.eval_episodes and (self.epoch % cfg.eval_every == 0 or self.epoch == target):
+                    t0 = time.perf_counter()
+                    reach = reach_rate(self.model, cfg.eval_names, cfg.eval_episodes, cfg.n_frames)
+                    t_eval = time.perf_counter() - t0
+                    self.last_reach = reach
+                self.wall += time.perf_counter() - t_start
+                row = {
+                    "epoch": self.epoch,
+                    "samples": self.samples,
+                    "EpRet": float(rets.mean()) if rets.size else float("nan"),
+                    "TrainReach": outc["arrived"] / ended if ended else float("nan"),
+                    "ReachRate": reach,
+                    "episodes": ended,
+                    **stats,
+                    "log_std_v": self.model.log_std[0].item(),
+                    "log_std_w": self.model.log_std[1].item(),
+                    "samples_per_s": n / (t_collect + t_update),
+                    "wall_time": self.wall,
+                    "t_collect": t_collect,
+                    "t_update": t_update,
+                    "t_eval": t_eval,
+                    **{
+                        f"t_{k}": sum(p["times"][k] for p in parts) / n_workers
+                        for k in ("sim", "encode", "inference")
+                    },
+                }
+                improved = math.isfinite(reach) and reach > self.best_reach
+                if improved:
+                    self.best_reach = reach
+                if self.epoch % cfg.checkpoint_every == 0 or self.epoch == target:
+                    atomic_torch_save(self._record(), self.run_dir / "latest.pt")
+                if improved:
+                    atomic_torch_save(self._record(), self.run_dir / "best.pt")
+                self._log_row(row)
+                bar.update(1)
+                bar.set_postfix(
+                    EpRet=f"{row['EpRet']:.0f}",
+                    reach=f"{row['TrainReach']:.2f}",
+                    test=f"{self.last_reach:.2f}",
+                    sps=f"{row['samples_per_s']:.0f}",
+                )
+        finally:
+            bar.close()
+            backend.close()
+            if self.tb is not None:
+                self.tb.close()
+        return row

@@ -1,0 +1,197 @@
+"""PPO/DPPO trainer: GAE, the clipped loss, the action mapping, tiny runs, resume, backends, errors."""
+
+import csv
+import math
+
+import numpy as np
+import pytest
+import torch
+
+from lognav.policy import ActorCritic, from_command, load_policy, to_command
+from lognav.sim import V_MAX, W_MAX
+from lognav.train import ConfigError, Trainer, TrainingError, load_config
+from lognav.train.config import validate_config
+from lognav.train.gae import compute_gae
+from lognav.train.ppo import ppo_losses
+
+TINY = {
+    "method": "logmap",
+    "scenarios": [{"scenario": "cross", "worlds": 1}, {"scenario": "real_corridor", "worlds": 1}],
+    "epochs": 2,
+    "steps_per_epoch": 64,
+    "minibatch_size": 32,
+    "update_epochs": 1,
+    "workers": 0,
+    "threads": 1,
+    "eval_every": 1,
+    "eval_episodes": 1,
+    "eval_scenarios": ["real_static"],
+    "channels": [4, 8, 8],
+}
+
+
+def tiny(**kw):
+    return validate_config({"name": "tiny", **TINY, **kw})
+
+
+def test_gae_matches_hand_computation_with_dones():
+    g, lam = 0.9, 0.5
+    # one robot: steps 0, 1 then terminal at 1; a new stream at 2 that is truncated at 3 (boot 4.0); step 4
+    # is invalid (robot waiting); second robot runs all 5 steps and is bootstrapped with last_val 2.0
+    rew = np.array([[1, 0], [2, 1], [3, 0], [4, 1], [9, 0]], float)
+    val = np.array([[0.5, 1], [1.0, 1], [0.2, 1], [0.3, 1], [7.0, 1]], float)
+    valid = np.array([[1, 1], [1, 1], [1, 1], [1, 1], [0, 1]], bool)
+    term = np.array([[0, 0], [1, 0], [0, 0], [0, 0], [0, 0]], bool)
+    trunc = np.array([[0, 0], [0, 0], [0, 0], [1, 0], [0, 0]], bool)
+    boot = np.zeros((5, 2))
+    boot[3, 0] = 4.0
+    adv, ret = compute_gae(rew, val, valid, term, trunc, boot, np.array([0.0, 2.0]), g, lam)
+    d1 = 2 - 1.0  # terminal: no bootstrap
+    d0 = 1 + g * 1.0 - 0.5
+    d3 = 4 + g * 4.0 - 0.3  # truncated: bootstrap with boot
+    d2 = 3 + g * 0.3 - 0.2
+    np.testing.assert_allclose(adv[:, 0], [d0 + g * lam * d1, d1, d2 + g * lam * d3, d3, 0.0], rtol=1e-6)
+    d = [rew[t, 1] + g * (val[t + 1, 1] if t < 4 else 2.0) - 1 for t in range(5)]
+    want = [sum((g * lam) ** (k - t) * d[k] for k in range(t, 5)) for t in range(5)]
+    np.testing.assert_allclose(adv[:, 1], want, rtol=1e-6)
+    np.testing.assert_allclose(ret, adv + val * valid, rtol=1e-6, atol=1e-6)
+
+
+def test_first_minibatch_ratio_is_one_and_clipped_loss_matches_hand():
+    torch.manual_seed(0)
+    m = ActorCritic("angular", (48,), 3)
+    frames, goal = torch.rand(6, 3, 48), torch.randn(6, 3)
+    with torch.no_grad():
+        d = m.dist(frames, goal)
+        act = d.sample()
+        old = d.log_prob(act).sum(-1)
+    adv = torch.tensor([1.0, -1.0, 2.0, -0.5, 0.3, -2.0])
+    pg, _, _, kl, clipfrac, ratio = ppo_losses(m, frames, goal, act, old, adv, torch.zeros(6), 0.2)
+    np.testing.assert_allclose(ratio.detach().numpy(), 1.0, atol=1e-6)
+    assert abs(pg.item() + adv.mean().item()) < 1e-6 and abs(kl.item()) < 1e-7 and clipfrac.item() == 0
+    # shifted old log-probs give known ratios: hand-computed clipped surrogate
+    r = torch.tensor([1.5, 1.5, 0.5, 0.5, 1.1, 0.9])
+    pg, *_ = ppo_losses(m, frames, goal, act, old - r.log(), adv, torch.zeros(6), 0.2)
+    hand = -np.mean(
+        [
+            min(1.5 * 1, 1.2 * 1),
+            min(1.5 * -1, 1.2 * -1),
+            min(0.5 * 2, 0.8 * 2),
+            min(0.5 * -0.5, 0.8 * -0.5),
+            1.1 * 0.3,
+            0.9 * -2.0,
+        ]
+    )
+    assert abs(pg.item() - hand) < 1e-5
+
+
+def test_log_probs_and_action_mapping_are_consistent():
+    torch.manual_seed(1)
+    m = ActorCritic("sensor", (960,), 3)
+    f, g = torch.rand(5, 3, 960), torch.randn(5, 3)
+    d = m.dist(f, g)
+    a = d.sample()
+    mu, std = d.mean, d.stddev
+    by_hand = (-((a - mu) ** 2) / (2 * std**2) - std.log() - 0.5 * math.log(2 * math.pi)).sum(-1)
+    np.testing.assert_allclose(d.log_prob(a).sum(-1).detach(), by_hand.detach(), rtol=1e-5)
+    raw = np.array([[-3.0, 5.0], [0.0, 0.0], [1.0, -1.0], [0.5, -0.2]])
+    cmd = to_command(raw)
+    np.testing.assert_allclose(
+        cmd, [[0.0, W_MAX], [V_MAX / 2, 0.0], [V_MAX, -W_MAX], [0.45, -0.18]], atol=1e-6
+    )
+    assert np.all((cmd[:, 0] >= 0) & (cmd[:, 0] <= V_MAX) & (np.abs(cmd[:, 1]) <= W_MAX))
+    np.testing.assert_allclose(from_command(cmd[1:]), np.clip(raw[1:], -1, 1), atol=1e-6)
+
+
+@pytest.mark.parametrize("method", ["logmap", "gridmap", "sensor", "angular"])
+def test_two_epoch_run_writes_all_files(tmp_path, method):
+    cfg = tiny(method=method)
+    row = Trainer(cfg, tmp_path).train(progress=False)
+    for f in ("config.yaml", "latest.pt", "best.pt", "log.csv"):
+        assert (tmp_path / f).is_file(), f
+    assert any((tmp_path / "tb").iterdir())
+    rows = list(csv.DictReader(open(tmp_path / "log.csv")))
+    assert [int(r["epoch"]) for r in rows] == [1, 2] and row["samples"] >= 128
+    assert 0.0 <= float(rows[-1]["ReachRate"]) <= 1.0
+    pol = load_policy(tmp_path / "best.pt")
+    assert pol.method == method and pol.n_frames == 3
+
+
+def test_resume_continues_epochs_and_optimizer_state(tmp_path):
+    t = Trainer(tiny(), tmp_path)
+    t.train(progress=False)
+    step_before = t.pi_opt.state_dict()["state"][0]["step"].item()
+    r = Trainer.resume(tmp_path, epochs=3)
+    assert r.epoch == 2 and r.samples == t.samples
+    assert r.pi_opt.state_dict()["state"][0]["step"].item() == step_before
+    for a, b in zip(t.model.state_dict().values(), r.model.state_dict().values(), strict=True):
+        assert torch.equal(a, b)
+    r.train(progress=False)
+    rows = list(csv.DictReader(open(tmp_path / "log.csv")))
+    assert [int(x["epoch"]) for x in rows] == [1, 2, 3]
+    assert r.pi_opt.state_dict()["state"][0]["step"].item() > step_before
+
+
+def test_local_process_backend_and_curriculum_switch(tmp_path):
+    cfg = tiny(
+        workers=2,
+        epochs=2,
+        curriculum={"switch_epoch": 1, "early": [{"scenario": "real_static"}]},
+        eval_episodes=0,
+    )
+    row = Trainer(cfg, tmp_path).train(progress=False)
+    assert row["epoch"] == 2 and row["samples"] >= 128
+
+
+def test_ray_backend_gives_the_same_number_of_samples_as_local(tmp_path):
+    ray = pytest.importorskip("ray")
+    cfg = tiny(workers=2, epochs=1, eval_episodes=0)
+    local = Trainer(cfg, tmp_path / "local").train(progress=False)
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        remote = Trainer(tiny(workers=2, epochs=1, eval_episodes=0, backend="ray"), tmp_path / "ray").train(
+            progress=False
+        )
+    finally:
+        ray.shutdown()
+    assert remote["samples"] == local["samples"]
+
+
+def test_nan_loss_stops_with_clear_error_and_keeps_last_checkpoint(tmp_path):
+    t = Trainer(tiny(epochs=1), tmp_path)
+    t.train(progress=False)
+    good = (tmp_path / "latest.pt").read_bytes()
+    with torch.no_grad():
+        t.model.critic.head.bias.fill_(float("nan"))
+    with pytest.raises(TrainingError, match="non-finite loss.*last good state \\(epoch 1\\)"):
+        t.train(epochs=2, progress=False)
+    assert (tmp_path / "latest.pt").read_bytes() == good
+
+
+@pytest.mark.parametrize(
+    "text,expected",
+    [
+        ("method: logmap\n", "field 'scenarios': Field required"),
+        ("method: lidar\nscenarios: [{scenario: crowd}]\n", "field 'method'"),
+        ("method: logmap\nscenarios: [{scenario: nowhere}]\n", "unknown scenario 'nowhere'"),
+        ("method: logmap\nscenarios: [{scenario: crowd}]\nlr_policy: -1\n", "field 'lr_policy'"),
+        ("method: logmap\nscenarios: [{scenario: crowd}]\nbatch: 3\n", "field 'batch': Extra inputs"),
+        ("method: [oops\n", "invalid YAML"),
+    ],
+)
+def test_bad_config_gives_clear_error(tmp_path, text, expected):
+    p = tmp_path / "bad.yaml"
+    p.write_text(text)
+    with pytest.raises(ConfigError, match="bad.yaml") as e:
+        load_config(p)
+    assert expected in str(e.value), str(e.value)
+
+
+def test_shipped_configs_validate():
+    from pathlib import Path
+
+    files = sorted(Path(__file__).parents[1].glob("configs/*.yaml"))
+    assert len(files) == 8
+    for f in files:
+        cfg = load_config(f)
+        assert cfg.steps_per_epoch == 2000 and cfg.lr_policy == 3e-4 and cfg.lr_value == 1e-3
