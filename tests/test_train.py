@@ -144,7 +144,8 @@ def test_local_process_backend_and_curriculum_switch(tmp_path):
 
 
 def test_ray_backend_gives_the_same_number_of_samples_as_local(tmp_path):
-    ray = pytest.importorskip("ray")
+    import ray  # a dev dependency: CI runs this test
+
     cfg = tiny(workers=2, epochs=1, eval_episodes=0)
     local = Trainer(cfg, tmp_path / "local").train(progress=False)
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
