@@ -1,4 +1,4 @@
-"""The `lognav` command: scenarios, demo, bench, render-obs (more subcommands arrive with their issues)."""
+"""The `lognav` command: scenarios, demo, train, eval, reproduce, render, bench, render-obs."""
 
 from __future__ import annotations
 
@@ -102,6 +102,10 @@ def build_parser() -> argparse.ArgumentParser:
         "--resume", metavar="RUN_DIR", help="continue the run in RUN_DIR from its latest checkpoint"
     )
     s.set_defaults(fn=_cmd_train)
+
+    from lognav.eval.commands import add_eval_commands
+
+    add_eval_commands(sub)
 
     s = sub.add_parser("bench", help="speed benchmarks (steps/s, maps/s, training samples/s)")
     s.add_argument("what", choices=["sim", "sensing", "train"])

@@ -102,11 +102,9 @@ def world_frame(world, trails=None, label: str = "", rays_of: int | None = None)
     return img
 
 
-def save_trajectories(world, trails, path: str | Path, label: str = "") -> Path:
-    """Trajectory figure (like the paper's Figs. 6-8): every robot's path, start, goal and outcome."""
+def draw_trajectories(ax, world, trails) -> None:
+    """Every robot's path `(T, N, 2)`, start (dot), goal (star) and outcome (edge of its final disc)."""
     trails = np.asarray(trails)
-    fig, ax = _figure(world, 7.0)
-    draw_static(ax, world)
     colours = robot_colours(world.n)
     for i in range(world.n):
         ax.plot(trails[:, i, 0], trails[:, i, 1], color=colours[i], lw=1.5, zorder=3)
@@ -123,9 +121,51 @@ def save_trajectories(world, trails, path: str | Path, label: str = "") -> Path:
                 zorder=5,
             )
         )
-    ax.set_title(
-        _title(world, label) + "\n(circle edge: green arrived, red collided, orange timeout)", fontsize=8
-    )
+
+
+_LEGEND = "(circle edge: green arrived, red collided, orange timeout)"
+
+
+def save_trajectories(world, trails, path: str | Path, label: str = "") -> Path:
+    """Trajectory figure (like the paper's Figs. 6-8): every robot's path, start, goal and outcome."""
+    fig, ax = _figure(world, 7.0)
+    draw_static(ax, world)
+    draw_trajectories(ax, world, trails)
+    ax.set_title(_title(world, label) + "\n" + _LEGEND, fontsize=8)
+    fig.tight_layout()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def save_trajectory_panels(panels, path: str | Path, title: str = "") -> Path:
+    """Side-by-side trajectory figures (like Fig. 6): `panels` = [(world, trails (T, N, 2), label), ...].
+
+    Each world may be a `lognav.eval.runner.WorldSnapshot` (anything with the attributes plots read).
+    """
+    panels = list(panels)
+    if not panels:
+        raise ValueError("save_trajectory_panels needs at least one panel")
+    x0, y0, x1, y1 = panels[0][0].scenario.bounds
+    aspect = (y1 - y0 + 0.6) / (x1 - x0 + 0.6)
+    k = len(panels)
+    cols = min(k, 4)
+    rows = (k + cols - 1) // cols
+    w = 4.5 if aspect >= 0.8 else 6.0  # wide worlds (narrow, corridor) get wider panels
+    fig, axes = plt.subplots(rows, cols, figsize=(w * cols, (w * aspect + 0.6) * rows), dpi=80, squeeze=False)
+    for ax in axes.ravel()[k:]:
+        ax.axis("off")
+    for ax, (world, trails, label) in zip(axes.ravel(), panels, strict=False):
+        draw_static(ax, world)
+        draw_trajectories(ax, world, trails)
+        ax.set_title(
+            f"{label}: arrived {int(world.arrived.sum())}, collided {int(world.collided.sum())}, "
+            f"timeout {int(world.timed_out.sum())} / {world.n}",
+            fontsize=8,
+        )
+    fig.suptitle((title + "\n" if title else "") + _LEGEND, fontsize=8)
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -141,4 +181,23 @@ def save_gif(frames: list[np.ndarray], path: str | Path, fps: int = 10) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     imageio.mimsave(path, frames, duration=1.0 / fps, loop=0)
+    return path
+
+
+def save_mp4(frames: list[np.ndarray], path: str | Path, fps: int = 10) -> Path | None:
+    """Write RGB frames as an MP4 when imageio's ffmpeg plugin (`imageio-ffmpeg`) is installed, else None."""
+    try:
+        import imageio.v2 as imageio
+        import imageio_ffmpeg  # noqa: F401
+    except ImportError:
+        return None
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    h = max(f.shape[0] for f in frames)
+    w = max(f.shape[1] for f in frames)
+    h, w = h + h % 2, w + w % 2  # even sizes for yuv420p
+    padded = [
+        np.pad(f, ((0, h - f.shape[0]), (0, w - f.shape[1]), (0, 0)), constant_values=255) for f in frames
+    ]
+    imageio.mimsave(path, padded, fps=fps, macro_block_size=1)
     return path

@@ -1,0 +1,140 @@
+"""What drives the robots during evaluation: one small interface, several implementations.
+
+A controller has `name` (used in reports and file names), `privileged` (True when it reads more than the
+robot's own lidar and goal, e.g. ORCA's true positions of the others), `reset(world)` called at every
+episode start, and `act(world) -> (N, 2)` (v, w) called before every `world.step`.
+
+`make_controller(spec)` builds one from what a user types: `goal-seek`, `orca`, a `.pt` checkpoint
+(`lognav.policy.load_policy`) or an `.onnx` file (`lognav.deploy.load_onnx_policy`, once it exists).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+
+from lognav.sim import goal_seek
+
+
+class Controller(Protocol):
+    name: str
+    privileged: bool
+
+    def reset(self, world) -> None: ...
+
+    def act(self, world) -> np.ndarray: ...
+
+
+class PolicyLoadError(ValueError):
+    """A policy that cannot be used (missing or corrupt file, unknown spec); the message names the path."""
+
+
+class GoalSeekController:
+    """The scripted go-to-goal controller (`lognav.sim.goal_seek`): ignores obstacles; a floor, not a method."""
+
+    name = "goal-seek"
+    privileged = False
+
+    def reset(self, world) -> None:
+        pass
+
+    def act(self, world) -> np.ndarray:
+        return goal_seek(world.poses, world.goals)
+
+
+class LearnedController:
+    """A learned policy (`Policy.method`, `Policy.n_frames`, `Policy.act(obs, deterministic)`) fed through
+    `ObservationBuilder`, exactly as the environment feeds it: the stack is filled with the first frame at
+    `reset`, and every `act` pushes the current frame."""
+
+    privileged = False
+
+    def __init__(self, policy, name: str, deterministic: bool = True):
+        self.policy = policy
+        self.name = name
+        self.deterministic = deterministic
+        self._builder = None
+        self._fresh = True
+
+    def reset(self, world) -> None:
+        from lognav.sensing import ObservationBuilder
+
+        b = self._builder
+        if b is None or b.n_robots != world.n:
+            self._builder = ObservationBuilder(self.policy.method, world.n, int(self.policy.n_frames))
+        self._fresh = True
+
+    def act(self, world) -> np.ndarray:
+        if self._fresh:
+            obs = self._builder.reset(world.scans, world.poses, world.goals)
+            self._fresh = False
+        else:
+            obs = self._builder(world.scans, world.poses, world.goals)
+        a = np.asarray(self.policy.act(obs, deterministic=self.deterministic), dtype=np.float64)
+        if a.shape != (world.n, 2):
+            raise ValueError(
+                f"policy {self.name} returned actions of shape {a.shape}, expected ({world.n}, 2)"
+            )
+        return a
+
+
+def _load_checkpoint(path: Path):
+    try:
+        from lognav.policy import load_policy
+    except ImportError as e:  # the policy package arrives with the training issue
+        raise PolicyLoadError(
+            f"{path}: cannot load a checkpoint: lognav.policy is not available ({e})"
+        ) from e
+    return load_policy(path)
+
+
+def _load_onnx(path: Path):
+    try:
+        import lognav.deploy as deploy
+    except ImportError as e:
+        raise PolicyLoadError(
+            f"{path}: ONNX policies need lognav.deploy, which cannot be imported ({e})"
+        ) from e
+    load = getattr(deploy, "load_onnx_policy", None)
+    if load is None:
+        raise PolicyLoadError(
+            f"{path}: ONNX policies are not supported yet: they need lognav.deploy.load_onnx_policy "
+            "(the deployment issue: ONNX export and Controller); use the .pt checkpoint instead"
+        )
+    return load(path)
+
+
+def make_controller(spec: str, deterministic: bool = True, torch_threads: int | None = 1) -> Controller:
+    """`goal-seek`, `orca`, or a path to a `.pt` checkpoint / `.onnx` file.
+
+    A missing or unreadable file raises a ValueError (`lognav.policy.CheckpointError` or `PolicyLoadError`)
+    whose message names the path and the problem. For a `.pt` checkpoint the process's torch threads are
+    set to `torch_threads` (None: left alone): evaluation runs batches of at most 20 robots, where one
+    thread is as fast as two on an idle 2-core machine and ~10x faster when the cores are shared
+    (measured: 5 vs 50 ms per circle2 step for the log map).
+    """
+    s = str(spec)
+    if s in ("goal-seek", "goal_seek", "goalseek"):
+        return GoalSeekController()
+    if s == "orca":
+        from lognav.baselines import OrcaController
+
+        return OrcaController()
+    path = Path(s)
+    if not path.exists():
+        raise PolicyLoadError(
+            f"{path}: checkpoint not found (give a .pt checkpoint, an .onnx file, 'orca' or 'goal-seek')"
+        )
+    if path.is_dir():
+        raise PolicyLoadError(f"{path}: is a directory, not a checkpoint file")
+    if path.suffix.lower() == ".onnx":
+        policy = _load_onnx(path)
+    else:
+        policy = _load_checkpoint(path)
+        if torch_threads:
+            import torch
+
+            torch.set_num_threads(int(torch_threads))
+    return LearnedController(policy, name=path.stem, deterministic=deterministic)

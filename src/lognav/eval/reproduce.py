@@ -1,0 +1,267 @@
+"""`lognav reproduce`: the paper's Table II from the shipped models, beside the paper's numbers.
+
+Comb2 models (`models/<method>-comb2.pt`) are tested on Env. a (env_a_crowd and env_a_narrow, each
+reported and then pooled as "Env. a"), Comb1 models (`models/<method>-comb1.pt`) on Env. b-e (circle1,
+circle2, cross, corridor), every one on the same seeded episodes, and ORCA (privileged) on all of them.
+A model file that is absent or cannot be loaded gives a row marked `missing` / `unloadable` (the paper's
+numbers stay beside it), so the command runs with whatever is there. It also writes the trajectory
+figures (first episode of each scenario, one panel per method, like Figs. 6-8) and the training curves
+from each model's CSV log (`models/<method>-<combo>.csv`: epoch, EpRet, ReachRate; like Fig. 4).
+"""
+
+from __future__ import annotations
+
+import csv
+import time
+from pathlib import Path
+
+from lognav.eval.metrics import aggregate
+from lognav.eval.paper import ENVS, METHOD_LABELS, METHODS, paper_numbers
+from lognav.eval.report import PRIVILEGED_NOTE, fmt, markdown, write_csv, write_json
+
+COMBOS = ("comb1", "comb2")
+TABLE_HEADERS = [
+    "Env.",
+    "scenario",
+    "method",
+    "Ar",
+    "Aav",
+    "Atd",
+    "paper Ar",
+    "paper Aav",
+    "paper Atd",
+    "coll. static / robot",
+    "timeout",
+    "robot-episodes",
+    "note",
+]
+
+
+def model_path(models_dir: str | Path, method: str, combo: str) -> Path:
+    return Path(models_dir) / f"{method}-{combo}.pt"
+
+
+def find_models(models_dir: str | Path, torch_threads: int | None = 1) -> dict[tuple[str, str], dict]:
+    """`(method, combo) -> {"path", "controller" | None, "status"}` for every expected model file.
+
+    status: `ok`, `missing` (no file) or `unloadable: <reason>` (the loader's error message).
+    """
+    from lognav.eval.controllers import make_controller
+
+    found = {}
+    for combo in COMBOS:
+        for method in METHODS:
+            p = model_path(models_dir, method, combo)
+            entry = {"path": str(p), "controller": None, "status": "missing"}
+            if p.is_file():
+                try:
+                    entry["controller"] = make_controller(str(p), torch_threads=torch_threads)
+                    entry["status"] = "ok"
+                except (ValueError, NotImplementedError, OSError, RuntimeError) as e:
+                    entry["status"] = f"unloadable: {e}"
+            found[(method, combo)] = entry
+    return found
+
+
+def read_training_log(path: str | Path) -> dict[str, list[float]] | None:
+    """Columns of a training CSV as float lists (unparsable cells skipped per column); None if no file."""
+    path = Path(path)
+    if not path.is_file():
+        return None
+    cols: dict[str, list[float]] = {}
+    with path.open(newline="") as f:
+        for row in csv.DictReader(f):
+            for k, v in row.items():
+                if k is None:
+                    continue
+                try:
+                    cols.setdefault(k, []).append(float(v))
+                except (TypeError, ValueError):
+                    cols.setdefault(k, []).append(float("nan"))
+    return cols
+
+
+def plot_training_curves(
+    models_dir: str | Path, combo: str, path: str | Path
+) -> tuple[Path | None, list[str]]:
+    """Fig. 4: EpRet and ReachRate per epoch of every `<method>-<combo>.csv` in models_dir, one line each.
+
+    Returns (the PNG path or None when no log has the columns, the methods plotted).
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    logs = {}
+    for method in METHODS:
+        cols = read_training_log(Path(models_dir) / f"{method}-{combo}.csv")
+        if cols and "epoch" in cols and ("EpRet" in cols or "ReachRate" in cols):
+            logs[method] = cols
+    if not logs:
+        return None, []
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), dpi=90)
+    for method, cols in logs.items():
+        for ax, key in zip(axes, ("EpRet", "ReachRate"), strict=True):
+            if key in cols:
+                ax.plot(cols["epoch"], cols[key], lw=1.2, label=METHOD_LABELS[method])
+    for ax, key in zip(axes, ("EpRet", "ReachRate"), strict=True):
+        ax.set_xlabel("epoch")
+        ax.set_ylabel(key)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"Training on {combo.capitalize()}", fontsize=10)
+    fig.tight_layout()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+    return path, list(logs)
+
+
+def _table_row(env, scenario, method_label, m, paper, note) -> dict:
+    row = {"env": env, "scenario": scenario, "method": method_label, "note": note}
+    for k in ("Ar", "Aav", "Atd"):
+        row[k] = None if m is None else m[k]
+        row[f"paper_{k}"] = None if paper is None else paper[k]
+    for k in ("collision_static", "collision_robot", "collision_pedestrian", "timeout", "time_to_goal"):
+        row[k] = None if m is None else m[k]
+    for k in ("n_episodes", "n_robot_episodes", "n_robot_steps", "n_arrived"):
+        row[k] = None if m is None else m[k]
+    return row
+
+
+def _md_row(r: dict) -> list[str]:
+    coll = (
+        "-"
+        if r["collision_static"] is None
+        else f"{fmt(r['collision_static'])} / {fmt(r['collision_robot'])}"
+    )
+    return [
+        r["env"],
+        r["scenario"],
+        r["method"],
+        fmt(r["Ar"]),
+        fmt(r["Aav"]),
+        fmt(r["Atd"]),
+        fmt(r["paper_Ar"]),
+        fmt(r["paper_Aav"], 4 if r["paper_Aav"] == 0.5304 else 3),
+        fmt(r["paper_Atd"]),
+        coll,
+        fmt(r["timeout"]),
+        "-" if r["n_robot_episodes"] is None else str(r["n_robot_episodes"]),
+        r["note"],
+    ]
+
+
+def reproduce(
+    episodes: int = 50,
+    out: str | Path = "reproduce",
+    models_dir: str | Path = "models",
+    seed: int = 0,
+    orca: bool = True,
+    progress: bool = True,
+    torch_threads: int | None = 1,
+) -> dict:
+    """Build Table II; write `table2.md/.csv/.json`, trajectory and curve figures in `out`.
+
+    Returns `{"rows", "missing", "files", "markdown", "wall_s"}`.
+    """
+    from tqdm import tqdm
+
+    from lognav.eval.render import save_trajectory_panels
+    from lognav.eval.runner import evaluate
+
+    t0 = time.perf_counter()
+    out = Path(out)
+    models = find_models(models_dir, torch_threads)
+    missing = [f"{e['path']} ({e['status']})" for e in models.values() if e["status"] != "ok"]
+    orca_ctrl = None
+    if orca:
+        from lognav.baselines import OrcaController
+
+        orca_ctrl = OrcaController()
+
+    # what runs where: (env, method key, label, controller)
+    plan = []
+    for env, spec in ENVS.items():
+        for method in METHODS:
+            plan.append((env, method, METHOD_LABELS[method], models[(method, spec["combo"])]))
+        if orca_ctrl is not None:
+            plan.append(
+                (env, "orca", "ORCA (privileged)", {"controller": orca_ctrl, "status": "ok", "path": ""})
+            )
+    n_eps = sum(episodes * len(ENVS[env]["scenarios"]) for env, _, _, e in plan if e["status"] == "ok")
+
+    rows, panels, results = [], {}, {}
+    with tqdm(total=n_eps, desc="reproduce Table II", unit="ep", disable=not progress) as bar:
+        for env, method, label, entry in plan:
+            scenarios = ENVS[env]["scenarios"]
+            paper = paper_numbers(env, method)
+            env_name = f"Env. {env}"
+            if entry["status"] != "ok":
+                note = f"{entry['status']}: {entry['path']}"
+                rows.append(_table_row(env_name, "+".join(scenarios), label, None, paper, note))
+                continue
+            ctrl = entry["controller"]
+            recs = []
+            for sc in scenarios:
+                bar.set_postfix_str(f"{method} {sc}")
+                res = evaluate(ctrl, sc, episodes, seed, progress=False, bar=bar)
+                results[(method, sc)] = res
+                recs += res.records
+                panels.setdefault(sc, []).append((res.snapshot, res.trails, label))
+                note = "privileged" if method == "orca" else ""
+                if len(scenarios) > 1:
+                    rows.append(_table_row(env_name, sc, label, res.metrics, None, note))
+            m = aggregate(recs)
+            pooled = "+".join(scenarios)
+            rows.append(_table_row(env_name, pooled, label, m, paper, note))
+
+    files = []
+    for sc, pans in panels.items():
+        p = save_trajectory_panels(pans, out / f"{sc}_trajectories.png", f"{sc}, seed {seed} (first episode)")
+        files.append(str(p))
+    curves_notes = []
+    for combo in COMBOS:
+        p, plotted = plot_training_curves(models_dir, combo, out / f"curves_{combo}.png")
+        if p is None:
+            curves_notes.append(f"no training logs for {combo} ({Path(models_dir)}/<method>-{combo}.csv)")
+        else:
+            files.append(str(p))
+            absent = [m for m in METHODS if m not in plotted]
+            if absent:
+                curves_notes.append(f"{combo}: no training log for {', '.join(absent)}")
+
+    wall = time.perf_counter() - t0
+    md = [
+        f"# Table II reproduction: {episodes} episodes per scenario (seeds {seed}..{seed + episodes - 1}); "
+        f"the paper used 50",
+        "",
+        "Comb2 models on Env. a (env_a_crowd, env_a_narrow, pooled), Comb1 models on Env. b-e. "
+        "Ar over robot-episodes; Aav (rad/s) over robot-steps of robots still going; Atd (m) over arrived robots. "
+        "The paper's numbers are for Env. a pooled.",
+        "",
+        markdown(TABLE_HEADERS, [_md_row(r) for r in rows]),
+        "",
+    ]
+    if orca_ctrl is not None:
+        md += [PRIVILEGED_NOTE, ""]
+    if missing:
+        md += ["**Missing models** (their rows say so): " + "; ".join(missing), ""]
+    if curves_notes:
+        md += ["Training curves: " + "; ".join(curves_notes), ""]
+    md.append(f"Wall time {wall:.1f} s.")
+    text = "\n".join(md)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "table2.md").write_text(text + "\n")
+    files += [str(out / "table2.md"), str(write_csv(out / "table2.csv", rows))]
+    files.append(
+        str(
+            write_json(
+                out / "table2.json",
+                {"episodes": episodes, "seed": seed, "rows": rows, "missing": missing, "wall_s": wall},
+            )
+        )
+    )
+    return {"rows": rows, "missing": missing, "files": files, "markdown": text, "wall_s": wall}
