@@ -15,6 +15,7 @@ from typing import Protocol
 
 import numpy as np
 
+from lognav.errors import LognavError
 from lognav.sim import goal_seek
 
 
@@ -27,7 +28,7 @@ class Controller(Protocol):
     def act(self, world) -> np.ndarray: ...
 
 
-class PolicyLoadError(ValueError):
+class PolicyLoadError(LognavError, ValueError):
     """A policy that cannot be used (missing or corrupt file, unknown spec); the message names the path."""
 
 
