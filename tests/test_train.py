@@ -85,6 +85,18 @@ def test_first_minibatch_ratio_is_one_and_clipped_loss_matches_hand():
     assert abs(pg.item() - hand) < 1e-5
 
 
+def test_bf16_update_keeps_first_ratio_near_one():
+    torch.manual_seed(2)
+    m = ActorCritic("logmap", (48, 48), 3)
+    f, g = (torch.rand(8, 3, 48, 48) > 0.5).float(), torch.randn(8, 3)
+    with torch.no_grad():
+        d = m.dist(f, g)
+        a = d.sample()
+        old = d.log_prob(a).sum(-1)
+    *_, ratio = ppo_losses(m, f, g, a, old, torch.ones(8), torch.zeros(8), 0.2, bf16=True)
+    assert float((ratio.detach() - 1).abs().max()) < 0.02
+
+
 def test_log_probs_and_action_mapping_are_consistent():
     torch.manual_seed(1)
     m = ActorCritic("sensor", (960,), 3)

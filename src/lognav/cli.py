@@ -43,7 +43,15 @@ def _cmd_bench(args) -> int:
         from lognav.train.bench import DEFAULT_CONFIG, bench_train, format_bench
 
         r = bench_train(args.config or DEFAULT_CONFIG, args.epochs, args.workers)
-        print(json.dumps(r) if args.json else format_bench(r))
+        if not args.compare_bf16:
+            print(json.dumps(r) if args.json else format_bench(r))
+        else:  # side by side in one run: fp32 (above), then bf16 autocast in the update
+            b = bench_train(args.config or DEFAULT_CONFIG, args.epochs, args.workers, bf16=True)
+            ratio = r["t_update"] / b["t_update"]
+            if args.json:
+                print(json.dumps({"fp32": r, "bf16": b, "update_speedup_bf16": ratio}))
+            else:
+                print(f"{format_bench(r)}\n{format_bench(b)}\n  bf16 update speed-up: {ratio:.2f}x")
     return 0
 
 
@@ -112,6 +120,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--config", help="(train) config to time, default configs/logmap-comb1.yaml")
     s.add_argument("--epochs", type=int, default=3, help="(train) epochs to run")
     s.add_argument("--workers", type=int, help="(train) override the config's workers")
+    s.add_argument(
+        "--compare-bf16", action="store_true", help="(train) also time bf16 autocast, side by side"
+    )
     s.add_argument("--scenario", default="circle2", help="(sim) scenario name or YAML path")
     s.add_argument("--steps", type=int, default=5000, help="(sim) timed steps")
     s.add_argument("--seed", type=int, default=0)

@@ -12,9 +12,11 @@ from lognav.train.trainer import Trainer
 DEFAULT_CONFIG = Path(__file__).resolve().parents[3] / "configs" / "logmap-comb1.yaml"
 
 
-def bench_train(config: str | Path = DEFAULT_CONFIG, epochs: int = 3, workers: int | None = None) -> dict:
+def bench_train(
+    config: str | Path = DEFAULT_CONFIG, epochs: int = 3, workers: int | None = None, bf16: bool | None = None
+) -> dict:
     """Train `epochs` epochs (no tests) in a temporary run dir; returns the means over epochs 2.. (1: warm-up)."""
-    cfg = load_config(config, epochs=epochs, eval_episodes=0, workers=workers)
+    cfg = load_config(config, epochs=epochs, eval_episodes=0, workers=workers, bf16=bf16)
     with tempfile.TemporaryDirectory() as d:
         Trainer(cfg, d).train(progress=False)
         rows = list(csv.DictReader(open(Path(d) / "log.csv")))
@@ -41,7 +43,8 @@ def format_bench(r: dict) -> str:
     coll = r["t_collect"]
     other = max(coll - r["t_sim"] - r["t_encode"] - r["t_inference"], 0.0)
     return (
-        f"{r['config']} ({r['method']}, {r['workers']} workers): {r['samples_per_s']:.0f} samples/s, "
+        f"{r['config']} ({r['method']}, {r['workers']} workers{', bf16' if r['bf16'] else ''}): "
+        f"{r['samples_per_s']:.0f} samples/s, "
         f"{r['seconds_per_epoch']:.2f} s/epoch ({r['samples_per_epoch']:.0f} samples)\n"
         f"  collect {coll:.2f} s per epoch, per worker: sim {r['t_sim']:.2f}, encode {r['t_encode']:.2f}, "
         f"inference {r['t_inference']:.2f}, other {other:.2f}\n"

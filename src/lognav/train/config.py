@@ -77,6 +77,9 @@ class TrainConfig(_Strict):
         default=None, description="Ray cluster address (backend ray); None: local Ray"
     )
     threads: int = Field(default=2, ge=1, description="torch threads of the learner")
+    bf16: bool = Field(
+        default=False, description="bfloat16 autocast in the update (~1.7x on CPU; off until shown to learn)"
+    )
     eval_every: int = Field(default=20, ge=1, description="paper: test every 20 epochs")
     eval_episodes: int = Field(default=20, ge=0, description="paper: 20 test episodes")
     eval_scenarios: list[str] | None = Field(default=None, description="default: the training scenarios")

@@ -13,14 +13,21 @@ class NonFiniteLossError(FloatingPointError):
     """A loss became NaN or inf; the update is abandoned before any parameter changes."""
 
 
-def ppo_losses(model: ActorCritic, frames, goal, act, old_logp, adv, ret, clip: float):
-    """Per-minibatch losses: (policy loss, value loss, entropy, approx KL, clip fraction, ratio)."""
-    dist = model.dist(frames, goal)
+def ppo_losses(model: ActorCritic, frames, goal, act, old_logp, adv, ret, clip: float, bf16: bool = False):
+    """Per-minibatch losses: (policy loss, value loss, entropy, approx KL, clip fraction, ratio).
+
+    bf16: run the networks under CPU bfloat16 autocast; log-probs, ratios and losses stay float32.
+    """
+    with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
+        mean = model.actor(frames, goal)
+        value = model.value(frames, goal)
+    mean, value = mean.float(), value.float()
+    dist = torch.distributions.Normal(mean, model.log_std.exp().expand_as(mean))
     logp = dist.log_prob(act).sum(-1)
     log_ratio = logp - old_logp
     ratio = log_ratio.exp()
     pg = -torch.min(ratio * adv, ratio.clamp(1 - clip, 1 + clip) * adv).mean()
-    v_loss = 0.5 * (model.value(frames, goal) - ret).pow(2).mean()
+    v_loss = 0.5 * (value - ret).pow(2).mean()
     ent = dist.entropy().sum(-1).mean()
     with torch.no_grad():
         kl = ((ratio - 1) - log_ratio).mean()
@@ -52,6 +59,7 @@ def ppo_update(model, pi_opt, v_opt, batch: dict, cfg, rng: np.random.Generator)
                 adv,
                 batch["ret"][mb],
                 cfg.clip,
+                cfg.bf16,
             )
             loss = pg - cfg.ent_coef * ent + v_loss
             if not torch.isfinite(loss):
