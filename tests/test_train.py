@@ -144,6 +144,41 @@ def test_resume_continues_epochs_and_optimizer_state(tmp_path):
     assert r.pi_opt.state_dict()["state"][0]["step"].item() > step_before
 
 
+def test_kill_9_mid_run_loses_at_most_the_current_epoch(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    import yaml
+
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump({**TINY, "name": "tiny", "epochs": 50, "eval_every": 100}))
+    run = tmp_path / "run"
+    p = subprocess.Popen(
+        [sys.executable, "-m", "lognav.cli", "train", "--config", str(cfg), "--out", str(run)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    try:
+        deadline = time.time() + 120
+        while time.time() < deadline and not (run / "latest.pt").exists():
+            time.sleep(0.2)
+        time.sleep(1.5)
+    finally:
+        os.kill(p.pid, signal.SIGKILL)
+        p.wait()
+    rows = list(csv.DictReader(open(run / "log.csv")))
+    r = Trainer.resume(run, epochs=rows and int(rows[-1]["epoch"]) + 2)
+    assert (
+        r.epoch >= 1 and r.epoch >= int(rows[-1]["epoch"]) - 1
+    )  # the checkpoint is at most one epoch behind
+    r.train(progress=False)
+    epochs = [int(x["epoch"]) for x in csv.DictReader(open(run / "log.csv"))]
+    assert epochs == sorted(epochs) and epochs[-1] == r.epoch
+
+
 def test_local_process_backend_and_curriculum_switch(tmp_path):
     cfg = tiny(
         workers=2,
@@ -158,11 +193,11 @@ def test_local_process_backend_and_curriculum_switch(tmp_path):
 def test_ray_backend_gives_the_same_number_of_samples_as_local(tmp_path):
     import ray  # a dev dependency: CI runs this test
 
-    cfg = tiny(workers=2, epochs=1, eval_episodes=0)
+    cfg = tiny(workers=2, epochs=2, eval_episodes=0)
     local = Trainer(cfg, tmp_path / "local").train(progress=False)
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     try:
-        remote = Trainer(tiny(workers=2, epochs=1, eval_episodes=0, backend="ray"), tmp_path / "ray").train(
+        remote = Trainer(tiny(workers=2, epochs=2, eval_episodes=0, backend="ray"), tmp_path / "ray").train(
             progress=False
         )
     finally:
