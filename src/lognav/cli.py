@@ -1,4 +1,4 @@
-"""The `lognav` command: scenarios, demo, train, eval, reproduce, render, bench, render-obs."""
+"""The `lognav` command: scenarios, demo, train, eval, reproduce, render, export, ros-node, ros-sim, bench."""
 
 from __future__ import annotations
 
@@ -39,6 +39,10 @@ def _cmd_bench(args) -> int:
         from lognav.sensing.bench import run
 
         run(as_json=args.json)
+    elif args.what == "deploy":
+        from lognav.deploy.commands import bench_deploy
+
+        bench_deploy(json=args.json)
     elif args.what == "train":
         from lognav.train.bench import DEFAULT_CONFIG, bench_train, format_bench
 
@@ -111,12 +115,14 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.set_defaults(fn=_cmd_train)
 
+    from lognav.deploy.commands import add_deploy_commands
     from lognav.eval.commands import add_eval_commands
 
     add_eval_commands(sub)
+    add_deploy_commands(sub)
 
     s = sub.add_parser("bench", help="speed benchmarks (steps/s, maps/s, training samples/s)")
-    s.add_argument("what", choices=["sim", "sensing", "train"])
+    s.add_argument("what", choices=["sim", "sensing", "train", "deploy"])
     s.add_argument("--config", help="(train) config to time, default configs/logmap-comb1.yaml")
     s.add_argument("--epochs", type=int, default=3, help="(train) epochs to run")
     s.add_argument("--workers", type=int, help="(train) override the config's workers")
