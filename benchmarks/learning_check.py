@@ -33,10 +33,17 @@ def main() -> None:
     if (out / "latest.pt").exists():
         trainer = Trainer.resume(out, epochs=args.epochs, workers=args.workers)
     else:
-        cfg = validate_config({
-            "name": "learning-check", "method": "logmap", "scenarios": [{"scenario": SCENARIO, "worlds": 4}],
-            "epochs": args.epochs, "eval_every": args.eval_every, "eval_episodes": 20, "workers": args.workers,
-        })
+        cfg = validate_config(
+            {
+                "name": "learning-check",
+                "method": "logmap",
+                "scenarios": [{"scenario": SCENARIO, "worlds": 4}],
+                "epochs": args.epochs,
+                "eval_every": args.eval_every,
+                "eval_episodes": 20,
+                "workers": args.workers,
+            }
+        )
         trainer = Trainer(cfg, out)
     while trainer.epoch < args.epochs:
         stop = min(args.epochs, (trainer.epoch // args.eval_every + 1) * args.eval_every)
@@ -46,7 +53,9 @@ def main() -> None:
     rows = [r for r in csv.DictReader(open(out / "log.csv")) if r["ReachRate"] not in ("", "nan")]
     print("epoch  samples  wall_s  test_reach")
     for r in rows:
-        print(f"{int(r['epoch']):5d} {int(r['samples']):8d} {float(r['wall_time']):7.0f}  {float(r['ReachRate']):.3f}")
+        print(
+            f"{int(r['epoch']):5d} {int(r['samples']):8d} {float(r['wall_time']):7.0f}  {float(r['ReachRate']):.3f}"
+        )
     _plot(out)
 
 
@@ -63,8 +72,13 @@ def _plot(out: Path) -> None:
     a.set(xlabel="epoch", ylabel="EpRet")
     t = [(int(r["epoch"]), float(r["ReachRate"])) for r in rows if r["ReachRate"] not in ("", "nan")]
     b.plot([x for x, _ in t], [y for _, y in t], marker="o", label="test (20 episodes)")
-    b.plot(ep, [float(r["TrainReach"]) if r["TrainReach"] not in ("", "nan") else math.nan for r in rows],
-           lw=0.6, alpha=0.6, label="training episodes")
+    b.plot(
+        ep,
+        [float(r["TrainReach"]) if r["TrainReach"] not in ("", "nan") else math.nan for r in rows],
+        lw=0.6,
+        alpha=0.6,
+        label="training episodes",
+    )
     b.set(xlabel="epoch", ylabel="reach rate", ylim=(0, 1))
     b.legend()
     fig.tight_layout()
