@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 import torch
 
+from lognav.cli import main as deploy_main
 from lognav.deploy import (
     Controller,
     DeployError,
@@ -22,7 +23,6 @@ from lognav.deploy import (
     make_controller,
     resample,
 )
-from lognav.deploy.commands import main as deploy_main
 from lognav.deploy.export import TOLERANCE, export_onnx, random_observations, torch_command
 from lognav.deploy.lidars import Lidar
 from lognav.deploy.ros_node import NavCore, NodeParams

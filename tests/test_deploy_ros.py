@@ -88,7 +88,7 @@ class Ros:
         return p
 
     def lognav(self, name: str, *args: str) -> subprocess.Popen:
-        return self.start(name, [sys.executable, "-m", "lognav.deploy", *args])
+        return self.start(name, [sys.executable, "-m", "lognav.cli", *args])
 
     def log(self, name: str) -> str:
         p = self.tmp / f"{name}.log"

@@ -4,7 +4,7 @@ Run time (no torch): `Controller`, `OnnxPolicy` / `load_onnx_policy`, `resample`
 policy's 960 beams). Export (needs torch, imported on first use): `export_onnx`. ROS 1 (rospy from
 Debian's packages, imported on first use): `lognav.deploy.ros_node.run_node`,
 `lognav.deploy.ros_sim.run_sim`. Command line: `lognav export`, `lognav ros-node`, `lognav ros-sim`,
-`lognav bench deploy` (`lognav.deploy.commands`).
+`lognav bench deploy` (added to the `lognav` parser by `lognav.deploy.commands`).
 """
 
 from lognav.deploy.controller import (

@@ -1,11 +1,7 @@
 """Command-line entry points of the deployment side: `add_deploy_commands(subparsers)` adds ``export``,
-``ros-node`` and ``ros-sim`` to the ``lognav`` parser; `bench_deploy` is ``lognav bench deploy``.
-``python -m lognav.deploy`` runs the same commands (plus ``bench``) on their own."""
+``ros-node`` and ``ros-sim`` to the ``lognav`` parser; `bench_deploy` is ``lognav bench deploy``."""
 
 from __future__ import annotations
-
-import argparse
-import sys
 
 from lognav.deploy.bench import bench_deploy  # noqa: F401  (re-exported for `lognav bench deploy`)
 
@@ -110,27 +106,3 @@ def add_deploy_commands(sub) -> None:
     s.add_argument("--name", default="lognav_sim", help="ROS node name")
     s.add_argument("ros_args", nargs="*", help=ros_help)
     s.set_defaults(fn=_cmd_ros_sim)
-
-
-def build_parser() -> argparse.ArgumentParser:
-    """A stand-alone parser with the deployment commands and ``bench`` (``python -m lognav.deploy``)."""
-    p = argparse.ArgumentParser(prog="python -m lognav.deploy", description=__doc__)
-    sub = p.add_subparsers(dest="cmd", required=True)
-    add_deploy_commands(sub)
-    s = sub.add_parser("bench", help="Controller.act latency on one core (lognav bench deploy)")
-    s.add_argument("--policy", help="an .onnx export (default: an untrained log-map export)")
-    s.add_argument("--iters", type=int, default=2000)
-    s.add_argument("--json", action="store_true")
-    s.set_defaults(fn=lambda a: bench_deploy(json=a.json, policy=a.policy, iters=a.iters) and 0)
-    return p
-
-
-def main(argv: list[str] | None = None) -> int:
-    from lognav.errors import LognavError
-
-    args = build_parser().parse_args(argv)
-    try:
-        return args.fn(args)
-    except LognavError as e:
-        print(f"lognav: {e}", file=sys.stderr)
-        return 2

@@ -131,25 +131,17 @@ def _metadata(model, source: str, extra: dict | None) -> dict[str, str]:
 
 
 def _load_model(policy):
-    """A checkpoint path (`lognav.policy.checkpoint.read_checkpoint`) or an ActorCritic -> (model, source,
+    """A checkpoint path (`lognav.policy.checkpoint.load_model`) or an ActorCritic -> (model, source,
     extra metadata)."""
-    from lognav.policy.checkpoint import CheckpointError, build_model, read_checkpoint
+    from lognav.policy.checkpoint import load_model
     from lognav.policy.networks import ActorCritic
 
     if isinstance(policy, ActorCritic):
         return policy.eval(), "(in-memory model)", {}
     p = Path(policy)
-    if p.suffix.lower() == ".onnx":
-        raise CheckpointError(f"{p}: already an ONNX file; export takes a .pt checkpoint")
-    rec = read_checkpoint(p)
-    try:
-        model = build_model(rec)
-    except Exception as e:
-        raise CheckpointError(
-            f"{p}: weights do not fit the network ({type(e).__name__}: {str(e)[:200]})"
-        ) from None
+    model, rec = load_model(p)
     extra = {k: rec[k] for k in ("epoch",) if isinstance(rec.get(k), int | float)}
-    return model.eval(), str(p), extra
+    return model, str(p), extra
 
 
 def export_onnx(policy, out: str | Path, *, verify: bool = True, seed: int = 0) -> dict:

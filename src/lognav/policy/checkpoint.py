@@ -108,12 +108,12 @@ class Policy:
         return to_command(mean)
 
 
-def load_policy(path: str | Path) -> Policy:
-    """The policy of a `.pt` checkpoint (training or shipped), on the CPU, in eval mode."""
+def load_model(path: str | Path) -> tuple[ActorCritic, dict]:
+    """The network of a `.pt` checkpoint (CPU, eval mode) and the checkpoint's record."""
     p = Path(path)
-    if p.suffix == ".onnx":
+    if p.suffix.lower() == ".onnx":
         raise CheckpointError(
-            f"{p}: ONNX policies are loaded by lognav.deploy (deployment issue), not load_policy"
+            f"{p}: an ONNX file; this needs a .pt checkpoint (ONNX: lognav.deploy.load_onnx_policy)"
         )
     rec = read_checkpoint(p)
     try:
@@ -122,4 +122,9 @@ def load_policy(path: str | Path) -> Policy:
         raise CheckpointError(
             f"{p}: weights do not fit the network ({type(e).__name__}: {str(e)[:200]})"
         ) from None
-    return Policy(model, str(p))
+    return model.eval(), rec
+
+
+def load_policy(path: str | Path) -> Policy:
+    """The policy of a `.pt` checkpoint (training or shipped), on the CPU, in eval mode."""
+    return Policy(load_model(path)[0], str(path))
