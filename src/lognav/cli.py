@@ -18,14 +18,16 @@ def _cmd_scenarios(args) -> int:
 
 
 def _cmd_demo(args) -> int:
-    from lognav.eval.demo import run_scripted_episode
+    from pathlib import Path
 
-    r = run_scripted_episode(args.scenario, args.seed, args.out)
+    from lognav.eval.animate import render_episode
+
+    r = render_episode("goal-seek", args.scenario, args.seed, Path(args.out) / f"{args.scenario}_goal-seek.gif")
     print(
         f"{r['scenario']} seed {r['seed']}: goal-seek controller, {r['steps']} steps: arrived {r['arrived']}, "
         f"collided {r['collided']}, timed out {r['timed_out']} of {r['robots']} robots"
     )
-    print(f"wrote {r['gif']}\nwrote {r['png']}")
+    print("\n".join(f"wrote {f}" for f in r["files"]))
     return 0
 
 
