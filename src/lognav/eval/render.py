@@ -126,18 +126,23 @@ def draw_trajectories(ax, world, trails) -> None:
 _LEGEND = "(circle edge: green arrived, red collided, orange timeout)"
 
 
-def save_trajectories(world, trails, path: str | Path, label: str = "") -> Path:
-    """Trajectory figure (like the paper's Figs. 6-8): every robot's path, start, goal and outcome."""
-    fig, ax = _figure(world, 7.0)
-    draw_static(ax, world)
-    draw_trajectories(ax, world, trails)
-    ax.set_title(_title(world, label) + "\n" + _LEGEND, fontsize=8)
+def _savefig(fig, path: str | Path) -> Path:
+    """Lay out, write (making the folder) and close `fig`; returns the path."""
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def save_trajectories(world, trails, path: str | Path, label: str = "") -> Path:
+    """Trajectory figure (like the paper's Figs. 6-8): every robot's path, start, goal and outcome."""
+    fig, ax = _figure(world, 7.0)
+    draw_static(ax, world)
+    draw_trajectories(ax, world, trails)
+    ax.set_title(_title(world, label) + "\n" + _LEGEND, fontsize=8)
+    return _savefig(fig, path)
 
 
 def save_trajectory_panels(panels, path: str | Path, title: str = "") -> Path:
@@ -166,12 +171,7 @@ def save_trajectory_panels(panels, path: str | Path, title: str = "") -> Path:
             fontsize=8,
         )
     fig.suptitle((title + "\n" if title else "") + _LEGEND, fontsize=8)
-    fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return _savefig(fig, path)
 
 
 def save_gif(frames: list[np.ndarray], path: str | Path, fps: int = 10) -> Path:
