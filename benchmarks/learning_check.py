@@ -28,6 +28,7 @@ def main() -> None:
     ap.add_argument("--target", type=float, default=0.8)
     ap.add_argument("--eval-every", type=int, default=10)
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--bf16", action="store_true", help="bfloat16 autocast in the update")
     args = ap.parse_args()
     out = Path(args.out)
     if (out / "latest.pt").exists():
@@ -42,6 +43,7 @@ def main() -> None:
                 "eval_every": args.eval_every,
                 "eval_episodes": 20,
                 "workers": args.workers,
+                "bf16": args.bf16,
             }
         )
         trainer = Trainer(cfg, out)
