@@ -69,6 +69,7 @@ def _cmd_train(args) -> int:
         "workers": args.workers,
         "backend": args.backend,
         "address": args.address,
+        "bf16": True if args.bf16 else None,
     }
     if args.resume:
         trainer = Trainer.resume(args.resume, **overrides)
@@ -115,6 +116,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument(
         "--resume", metavar="RUN_DIR", help="continue the run in RUN_DIR from its latest checkpoint"
     )
+    s.add_argument("--bf16", action="store_true", help="bfloat16 autocast in the PPO update (faster on CPU)")
     s.set_defaults(fn=_cmd_train)
 
     from lognav.deploy.commands import add_deploy_commands
