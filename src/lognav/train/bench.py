@@ -33,6 +33,7 @@ def bench_train(
         "method": cfg.method,
         "workers": cfg.workers,
         "epochs": epochs,
+        "bf16": cfg.bf16,
         "samples_per_epoch": n,
         "seconds_per_epoch": mean["t_collect"] + mean["t_update"],
         **mean,
