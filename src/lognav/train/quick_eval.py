@@ -1,31 +1,25 @@
-"""The in-training test (paper: every 20 epochs, 20 test episodes): reach rate of the mean policy."""
+"""The in-training test (paper: every 20 epochs, 20 test episodes): reach rate of the mean policy.
+
+It runs the evaluation's own episode runner (`lognav.eval.runner`) with the live network wrapped as a
+`Policy`, so training tests and `lognav eval` measure the same thing the same way.
+"""
 
 from __future__ import annotations
 
-import torch
-
-from lognav.policy.actions import to_command
-from lognav.sensing import ObservationBuilder
-from lognav.sim import World
+from lognav.eval.controllers import LearnedController
+from lognav.eval.runner import evaluate
+from lognav.policy.checkpoint import Policy
 
 EVAL_SEED_BASE = 1_000_000
 """Test episodes use seeds EVAL_SEED_BASE + i, disjoint from the training streams."""
 
 
-@torch.no_grad()
-def reach_rate(model, scenarios: list[str], episodes: int, n_frames: int) -> float:
+def reach_rate(model, scenarios: list[str], episodes: int) -> float:
     """Fraction of robot-episodes that arrive without collision, over `episodes` per scenario."""
+    ctrl = LearnedController(Policy(model), "training-test")
     arrived = total = 0
     for name in scenarios:
-        world = World.from_scenario(name, seed=EVAL_SEED_BASE, respawn=False)
-        builder = ObservationBuilder(model.method, world.n, n_frames)
-        for i in range(episodes):
-            world.reset(EVAL_SEED_BASE + i)
-            obs = builder.reset(world.scans, world.poses, world.goals)
-            while not world.done:
-                mean = model.actor(torch.as_tensor(obs["frames"]), torch.as_tensor(obs["goal"])).numpy()
-                world.step(to_command(mean))
-                obs = builder(world.scans, world.poses, world.goals)
-            arrived += int(world.arrived.sum())
-            total += world.n
+        res = evaluate(ctrl, name, episodes, EVAL_SEED_BASE, progress=False, keep_first_trails=False)
+        arrived += sum(int((r.arrived & ~r.collided).sum()) for r in res.records)
+        total += sum(r.arrived.size for r in res.records)
     return arrived / max(total, 1)
