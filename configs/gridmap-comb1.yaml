@@ -8,7 +8,7 @@ scenarios:
   - {scenario: circle, worlds: 2}
 respawn: true
 seed: 0
-epochs: 800
+epochs: 150
 steps_per_epoch: 2000
 lr_policy: 0.0003
 lr_value: 0.001
@@ -28,6 +28,7 @@ n_frames: 3
 workers: 2
 backend: local
 threads: 2
+bf16: true
 eval_every: 20
-eval_episodes: 20
+eval_episodes: 10
 eval_scenarios: [crowd, circle]

@@ -7,13 +7,13 @@ scenarios:
   - {scenario: crowd, worlds: 2}
   - {scenario: narrow, worlds: 2}
 curriculum:                 # stage 1: near goals; stage 2 (from switch_epoch): the full scenarios
-  switch_epoch: 200
+  switch_epoch: 60
   early:
     - {scenario: crowd_near, worlds: 2}
     - {scenario: narrow_near, worlds: 2}
 respawn: true
 seed: 0
-epochs: 800
+epochs: 150
 steps_per_epoch: 2000
 lr_policy: 0.0003
 lr_value: 0.001
@@ -33,6 +33,7 @@ n_frames: 3
 workers: 2
 backend: local
 threads: 2
+bf16: true
 eval_every: 20
-eval_episodes: 20
+eval_episodes: 10
 eval_scenarios: [crowd, narrow]

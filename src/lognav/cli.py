@@ -1,4 +1,5 @@
-"""The `lognav` command: scenarios, demo, train, eval, reproduce, render, export, ros-node, ros-sim, bench."""
+"""The `lognav` command: scenarios, demo, train, ship, eval, reproduce, render, export, ros-node, ros-sim,
+bench."""
 
 from __future__ import annotations
 
@@ -93,6 +94,18 @@ def _cmd_render_obs(args) -> int:
     return 0
 
 
+def _cmd_ship(args) -> int:
+    from lognav.ship import ship
+
+    for run in args.run_dir:
+        r = ship(run, args.models, args.table, export=not args.no_onnx)
+        print(
+            f"{r['name']}: best epoch {r['best_epoch']} of {r['epochs']} (test reach {r['best_reach']:.3f})"
+        )
+        print("\n".join(f"  wrote {f}" for f in r["files"]))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="lognav", description=__doc__)
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -118,6 +131,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--bf16", action="store_true", help="bfloat16 autocast in the PPO update (faster on CPU)")
     s.set_defaults(fn=_cmd_train)
+
+    s = sub.add_parser("ship", help="a run's best checkpoint -> models/<name>.{pt,onnx,csv,png,md}")
+    s.add_argument("run_dir", nargs="+", help="training run directories (runs/<name>)")
+    s.add_argument("--models", default="models", help="output directory")
+    s.add_argument("--table", help="a `lognav reproduce` table2.json: its rows go into the model card")
+    s.add_argument("--no-onnx", action="store_true", help="skip the ONNX export")
+    s.set_defaults(fn=_cmd_ship)
 
     from lognav.deploy.commands import add_deploy_commands
     from lognav.eval.commands import add_eval_commands

@@ -131,7 +131,8 @@ def _table_row(env, scenario, method_label, m, paper, note) -> dict:
     return row
 
 
-def _md_row(r: dict) -> list[str]:
+def table_cells(r: dict) -> list[str]:
+    """One Table II row (a `rows` entry of table2.json) as Markdown cells, in `TABLE_HEADERS` order."""
     coll = (
         "-"
         if r["collision_static"] is None
@@ -242,7 +243,7 @@ def reproduce(
         "Ar over robot-episodes; Aav (rad/s) over robot-steps of robots still going; Atd (m) over arrived robots. "
         "The paper's numbers are for Env. a pooled.",
         "",
-        markdown(TABLE_HEADERS, [_md_row(r) for r in rows]),
+        markdown(TABLE_HEADERS, [table_cells(r) for r in rows]),
         "",
     ]
     if orca_ctrl is not None:

@@ -1,0 +1,216 @@
+"""Ship a trained run as a model: `models/<name>.{pt,onnx,csv,png,md}` (`lognav ship RUN_DIR`).
+
+- `<name>.pt`: the run's best checkpoint without its optimizer state (network, config, epoch, samples,
+  wall time, test reach), readable by `lognav.policy.load_policy` and `lognav eval --policy`.
+- `<name>.onnx`: `lognav export` of it (verified against torch).
+- `<name>.csv` / `<name>.png`: the training log (one row per epoch) and its curves.
+- `<name>.md`: the model card: config, seed, epochs, samples, wall time, hardware, curve, and the
+  evaluation rows of this model in a `lognav reproduce` table (`--table reproduce/table2.json`).
+
+This module sits on top of everything (train artefacts, eval tables, deploy export): nothing imports it
+but the CLI.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import platform
+import shutil
+from pathlib import Path
+
+import yaml
+
+from lognav.errors import LognavError
+from lognav.eval.paper import ENVS, METHOD_LABELS
+from lognav.eval.report import markdown
+from lognav.eval.reproduce import TABLE_HEADERS, table_cells
+from lognav.policy.checkpoint import atomic_torch_save, read_checkpoint
+
+SHIP_KEYS = ("config", "epoch", "samples", "wall_time", "best_reach", "last_reach")
+
+
+class ShipError(LognavError, ValueError):
+    """A run directory that cannot be shipped; the message names the path and what is missing."""
+
+
+def hardware() -> dict:
+    """The machine this runs on: CPU model, logical cores, Python and torch versions."""
+    import torch
+
+    cpu = platform.processor() or "unknown"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {
+        "cpu": cpu,
+        "logical_cores": os.cpu_count(),
+        "python": platform.python_version(),
+        "torch": str(torch.__version__),
+        "gpu": "none (CPU only)",
+    }
+
+
+def read_log(path: Path) -> list[dict]:
+    with path.open(newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def plot_run(rows: list[dict], path: Path, title: str) -> Path:
+    """Training curves of one run: EpRet, training outcome rates and test reach rate per epoch."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    def col(k):
+        return [float(r[k]) if r.get(k) not in (None, "", "nan") else float("nan") for r in rows]
+
+    ep = col("epoch")
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), dpi=90)
+    axes[0].plot(ep, col("EpRet"), lw=1)
+    axes[0].set_ylabel("EpRet (unscaled episode return)")
+    for k, label in (
+        ("TrainReach", "train reach"),
+        ("TrainCollide", "train collide"),
+        ("TrainTimeout", "train timeout"),
+    ):
+        axes[1].plot(ep, col(k), lw=0.8, alpha=0.6, label=label)
+    test = [(e, r) for e, r in zip(ep, col("ReachRate"), strict=True) if r == r]
+    if test:
+        axes[1].plot(*zip(*test, strict=True), "ko-", ms=3, lw=1.4, label="test reach (deterministic)")
+    axes[1].set_ylabel("rate")
+    axes[1].set_ylim(-0.02, 1.02)
+    axes[1].legend(fontsize=7)
+    for ax in axes:
+        ax.set_xlabel("epoch")
+        ax.grid(alpha=0.3)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def _eval_section(name: str, method: str, combo: str, table: Path | None) -> list[str]:
+    if table is None:
+        return ["No evaluation table given (`lognav ship RUN_DIR --table reproduce/table2.json`)."]
+    data = json.loads(Path(table).read_text())
+    rows = data["rows"] if isinstance(data, dict) else data
+    envs = [e for e, spec in ENVS.items() if spec["combo"] == combo]
+    labels = {METHOD_LABELS[method], "ORCA (privileged)"}
+    keep = [r for r in rows if r["env"] in {f"Env. {e}" for e in envs} and r["method"] in labels]
+    if not keep:
+        return [f"`{table}` has no rows for {name}."]
+    return [
+        f"From `{table}` (`lognav reproduce`, seeds 0..N-1 per scenario; ORCA rows for reference).",
+        "",
+        markdown(TABLE_HEADERS, [table_cells(r) for r in keep]),
+    ]
+
+
+def ship(
+    run_dir: str | Path,
+    models_dir: str | Path = "models",
+    table: str | Path | None = None,
+    export: bool = True,
+) -> dict:
+    """Write `models_dir/<name>.{pt,onnx,csv,png,md}` from `run_dir` (its best.pt and log.csv).
+
+    Returns `{"name", "files", "best_epoch", "epochs", ...}`; raises ShipError naming what is missing.
+    """
+    run_dir, models_dir = Path(run_dir), Path(models_dir)
+    for f in ("best.pt", "latest.pt", "log.csv", "config.yaml"):
+        if not (run_dir / f).is_file():
+            raise ShipError(f"{run_dir}: no {f}; is this a lognav training run directory?")
+    best = read_checkpoint(run_dir / "best.pt")
+    latest = read_checkpoint(run_dir / "latest.pt")
+    cfg = best.get("config") or {}
+    name, method = cfg.get("name"), best["method"]
+    if not name or "-" not in name:
+        raise ShipError(f"{run_dir}/best.pt: config name '{name}' is not '<method>-<combo>'")
+    combo = name.split("-", 1)[1]
+    rows = read_log(run_dir / "log.csv")
+    hw = hardware()
+    models_dir.mkdir(parents=True, exist_ok=True)
+
+    rec = {k: best[k] for k in ("format", "method", "frame_shape", "n_frames", "channels", "model")}
+    rec.update({k: best.get(k) for k in SHIP_KEYS})
+    rec["shipped"] = {
+        "run": str(run_dir),
+        "epochs_trained": latest["epoch"],
+        "samples_trained": latest["samples"],
+        "wall_time_trained": latest["wall_time"],
+        "hardware": hw,
+    }
+    files = [atomic_torch_save(rec, models_dir / f"{name}.pt")]
+    onnx_info = None
+    if export:
+        from lognav.deploy.export import export_onnx
+
+        onnx_info = export_onnx(models_dir / f"{name}.pt", models_dir / f"{name}.onnx")
+        files.append(Path(onnx_info["path"]))
+    tmp = models_dir / f".{name}.csv.tmp"
+    shutil.copyfile(run_dir / "log.csv", tmp)
+    os.replace(tmp, models_dir / f"{name}.csv")
+    files.append(models_dir / f"{name}.csv")
+    files.append(plot_run(rows, models_dir / f"{name}.png", f"{name}: training (seed {cfg.get('seed')})"))
+
+    tests = [(r["epoch"], float(r["ReachRate"])) for r in rows if r.get("ReachRate") not in ("", "nan")]
+    sizes = {p.name: p.stat().st_size for p in files if p.is_file()}
+    card = [
+        f"# {name}: {METHOD_LABELS[method]} policy trained on {combo.capitalize()}",
+        "",
+        f"- files: {', '.join(f'`{k}` ({v / 1e6:.2f} MB)' for k, v in sizes.items())}, `{name}.md`",
+        f"- method `{method}`, frames {best['n_frames']} x {tuple(best['frame_shape'])}, CNN channels "
+        f"{tuple(best['channels'])}",
+        f"- seed {cfg.get('seed')}; trained {latest['epoch']} epochs = {latest['samples']:,} samples in "
+        f"{latest['wall_time'] / 60:.1f} min of training wall time (test episodes included)",
+        f"- shipped checkpoint: epoch {best['epoch']} ({best['samples']:,} samples, "
+        f"{best['wall_time'] / 60:.1f} min), the best in-training test reach rate "
+        f"{best['best_reach']:.3f} on {', '.join(cfg.get('eval_scenarios') or [])} "
+        f"({cfg.get('eval_episodes')} deterministic episodes each, every {cfg.get('eval_every')} epochs)",
+        f"- hardware: {hw['cpu']}, {hw['logical_cores']} logical cores, {hw['gpu']}; Python {hw['python']}, "
+        f"torch {hw['torch']}; bf16 autocast {'on' if cfg.get('bf16') else 'off'} in the update",
+        f"- retrain: `lognav train --config configs/{name}.yaml` (then `lognav ship runs/{name}`)",
+    ]
+    if onnx_info:
+        card.append(
+            f"- ONNX export: max |onnx - torch| {onnx_info.get('max_abs_diff_command', float('nan')):.2g} "
+            "on the command"
+        )
+    card += [
+        "",
+        "## Training curve",
+        "",
+        f"![training curve]({name}.png)",
+        "",
+        f"Per-epoch log: [`{name}.csv`]({name}.csv). In-training test reach rate by epoch: "
+        + ", ".join(f"{int(float(e))}: {r:.2f}" for e, r in tests),
+        "",
+        "## Evaluation on the test scenarios",
+        "",
+        *_eval_section(name, method, combo, Path(table) if table else None),
+        "",
+        "## Config",
+        "",
+        "```yaml",
+        yaml.safe_dump(cfg, sort_keys=False).rstrip(),
+        "```",
+        "",
+    ]
+    (models_dir / f"{name}.md").write_text("\n".join(card))
+    files.append(models_dir / f"{name}.md")
+    return {
+        "name": name,
+        "files": [str(p) for p in files],
+        "best_epoch": best["epoch"],
+        "epochs": latest["epoch"],
+        "best_reach": best["best_reach"],
+    }

@@ -1,0 +1,84 @@
+"""`lognav ship`: a run directory becomes models/<name>.{pt,onnx,csv,png,md} with a model card."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from lognav.cli import main
+from lognav.policy import load_policy
+from lognav.ship import ShipError, ship
+from lognav.train import Trainer
+from lognav.train.config import validate_config
+
+TINY = {
+    "name": "logmap-comb1",
+    "method": "logmap",
+    "scenarios": [{"scenario": "cross", "worlds": 1}],
+    "epochs": 2,
+    "steps_per_epoch": 64,
+    "minibatch_size": 32,
+    "update_epochs": 1,
+    "workers": 0,
+    "threads": 1,
+    "eval_every": 1,
+    "eval_episodes": 1,
+    "eval_scenarios": ["real_static"],
+    "channels": [4, 8, 8],
+    "seed": 3,
+}
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory):
+    d = tmp_path_factory.mktemp("run")
+    Trainer(validate_config(TINY), d).train(progress=False)
+    return d
+
+
+def test_ship_writes_every_file_and_a_card_with_the_evaluation(run_dir, tmp_path):
+    table = tmp_path / "table2.json"
+    row = {
+        "env": "Env. c",
+        "scenario": "circle2",
+        "method": "logarithmic map",
+        "Ar": 0.5,
+        "Aav": 0.4,
+        "Atd": 11.0,
+        "paper_Ar": 0.808,
+        "paper_Aav": 0.483,
+        "paper_Atd": 10.9,
+        "collision_static": 0.1,
+        "collision_robot": 0.2,
+        "timeout": 0.2,
+        "n_robot_episodes": 20,
+        "note": "",
+    }
+    other = dict(row, method="map-based", Ar=0.9)
+    table.write_text(json.dumps({"rows": [row, other]}))
+    r = ship(run_dir, tmp_path / "models", table)
+    names = sorted(p.split("/")[-1] for p in r["files"])
+    want = [f"logmap-comb1.{e}" for e in ("csv", "md", "onnx", "png", "pt")]
+    assert names == want
+    card = (tmp_path / "models" / "logmap-comb1.md").read_text()
+    assert "seed 3" in card and "trained 2 epochs = 128 samples" in card
+    assert "| Env. c | circle2 | logarithmic map | 0.500 |" in card
+    assert "map-based" not in card  # only this model's rows (and ORCA's)
+    rec = torch.load(tmp_path / "models" / "logmap-comb1.pt", weights_only=True)
+    assert "optimizers" not in rec and rec["shipped"]["epochs_trained"] == 2
+
+
+def test_shipped_checkpoint_acts_like_the_runs_best(run_dir, tmp_path):
+    ship(run_dir, tmp_path, export=False)
+    a, b = load_policy(run_dir / "best.pt"), load_policy(tmp_path / "logmap-comb1.pt")
+    rng = np.random.default_rng(0)
+    obs = {"frames": rng.random((5, 3, 48, 48), np.float32), "goal": rng.random((5, 3), np.float32)}
+    np.testing.assert_array_equal(a.act(obs), b.act(obs))
+
+
+def test_ship_names_a_directory_that_is_not_a_run(tmp_path, capsys):
+    with pytest.raises(ShipError, match="no best.pt"):
+        ship(tmp_path, tmp_path / "models")
+    assert main(["ship", str(tmp_path), "--models", str(tmp_path / "m")]) == 2
+    assert "no best.pt" in capsys.readouterr().err
