@@ -136,6 +136,19 @@ def test_reproduce_marks_missing_models_and_runs_what_is_there(tmp_path, capsys)
     assert not (out / "curves_comb2.png").exists()
 
 
+def test_reproduce_table_does_not_depend_on_the_number_of_worker_processes(tmp_path):
+    from lognav.eval.reproduce import reproduce
+
+    models = tmp_path / "models"
+    models.mkdir()
+    tiny_checkpoint(models / "sensor-comb1.pt")
+    kw = dict(episodes=1, models_dir=models, progress=False)
+    one = reproduce(out=tmp_path / "one", workers=1, **kw)["rows"]
+    two = reproduce(out=tmp_path / "two", workers=2, **kw)["rows"]
+    assert json.dumps(one) == json.dumps(two)  # (NaN != NaN: compare the text)
+    assert any(r["method"] == "sensor-level" and r["Ar"] is not None for r in one)
+
+
 def test_render_writes_a_gif_and_the_trajectory_png(tmp_path, capsys):
     gif = tmp_path / "run.gif"
     argv = ["render", "--policy", "goal-seek", "--scenario", "cross", "--seed", "1", "--out", str(gif)]

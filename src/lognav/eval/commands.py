@@ -7,6 +7,7 @@ one line `lognav: <message>` on stderr and exit code 2 (no traceback).
 from __future__ import annotations
 
 import json
+import os
 import sys
 
 THREADS_HELP = "torch threads for learned policies (0: leave torch's default); 1 is fastest on shared cores"
@@ -59,6 +60,7 @@ def cmd_reproduce(args) -> int:
             orca=not args.no_orca,
             progress=not args.no_progress,
             torch_threads=args.threads,
+            workers=args.workers,
         )
     except _USER_ERRORS as e:
         return _fail(e)
@@ -124,6 +126,12 @@ def add_eval_commands(subparsers) -> None:
     s.add_argument("--no-orca", action="store_true", help="skip the ORCA rows")
     s.add_argument("--no-progress", action="store_true", help="no progress bar")
     s.add_argument("--threads", type=int, default=1, help=THREADS_HELP)
+    s.add_argument(
+        "--workers",
+        type=int,
+        default=os.cpu_count() or 1,
+        help="evaluation processes (default: one per core; the table does not depend on it)",
+    )
     s.set_defaults(fn=cmd_reproduce)
 
     s = subparsers.add_parser("render", help="an animated episode of a policy: GIF (and MP4 with ffmpeg)")

@@ -155,6 +155,46 @@ def table_cells(r: dict) -> list[str]:
     ]
 
 
+# expected cost of a scenario's episodes relative to each other (robots x steps): big jobs start first
+_COST = {"circle2": 6, "circle1": 3, "corridor": 2, "env_a_narrow": 2, "env_a_crowd": 2, "cross": 1}
+_WORKER_CONTROLLERS: dict = {}
+
+
+def _eval_job(spec: str, scenario: str, episodes: int, seed: int, torch_threads: int | None):
+    """One (controller, scenario) evaluation in a worker process; controllers are loaded once per process."""
+    from lognav.eval.controllers import make_controller
+    from lognav.eval.runner import evaluate
+
+    if spec not in _WORKER_CONTROLLERS:
+        _WORKER_CONTROLLERS[spec] = make_controller(spec, torch_threads=torch_threads or 1)
+    return evaluate(_WORKER_CONTROLLERS[spec], scenario, episodes, seed, progress=False)
+
+
+def _run_jobs(jobs, controllers, episodes, seed, workers, torch_threads, bar) -> dict:
+    """`{(method, scenario): ScenarioResult}` for `jobs` = [(method, controller spec, scenario)]."""
+    from lognav.eval.runner import evaluate
+
+    results = {}
+    if workers <= 1:
+        for method, spec, sc in jobs:
+            bar.set_postfix_str(f"{method} {sc}")
+            results[(method, sc)] = evaluate(controllers[spec], sc, episodes, seed, progress=False, bar=bar)
+        return results
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    order = sorted(jobs, key=lambda j: -_COST.get(j[2], 1))
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
+        futures = {
+            pool.submit(_eval_job, spec, sc, episodes, seed, torch_threads): (m, sc) for m, spec, sc in order
+        }
+        for fut in as_completed(futures):
+            results[futures[fut]] = fut.result()
+            bar.update(episodes)
+            bar.set_postfix_str(" ".join(futures[fut]))
+    return results
+
+
 def reproduce(
     episodes: int = 50,
     out: str | Path = "reproduce",
@@ -163,15 +203,18 @@ def reproduce(
     orca: bool = True,
     progress: bool = True,
     torch_threads: int | None = 1,
+    workers: int = 1,
 ) -> dict:
     """Build Table II; write `table2.md/.csv/.json`, trajectory and curve figures in `out`.
+
+    `workers` > 1 runs the (method, scenario) evaluations in that many processes (one torch thread
+    each); every evaluation is seeded the same way, so the table does not depend on `workers`.
 
     Returns `{"rows", "missing", "files", "markdown", "wall_s"}`.
     """
     from tqdm import tqdm
 
     from lognav.eval.render import save_trajectory_panels
-    from lognav.eval.runner import evaluate
 
     t0 = time.perf_counter()
     out = Path(out)
@@ -194,30 +237,36 @@ def reproduce(
             )
     n_eps = sum(episodes * len(ENVS[env]["scenarios"]) for env, _, _, e in plan if e["status"] == "ok")
 
-    rows, panels, results = [], {}, {}
+    jobs = [
+        (method, "orca" if method == "orca" else entry["path"], sc)
+        for env, method, _, entry in plan
+        if entry["status"] == "ok"
+        for sc in ENVS[env]["scenarios"]
+    ]
+    controllers = {"orca": orca_ctrl} | {
+        e["path"]: e["controller"] for e in models.values() if e["status"] == "ok"
+    }
     with tqdm(total=n_eps, desc="reproduce Table II", unit="ep", disable=not progress) as bar:
-        for env, method, label, entry in plan:
-            scenarios = ENVS[env]["scenarios"]
-            paper = paper_numbers(env, method)
-            env_name = f"Env. {env}"
-            if entry["status"] != "ok":
-                note = f"{entry['status']}: {entry['path']}"
-                rows.append(_table_row(env_name, "+".join(scenarios), label, None, paper, note))
-                continue
-            ctrl = entry["controller"]
-            recs = []
-            for sc in scenarios:
-                bar.set_postfix_str(f"{method} {sc}")
-                res = evaluate(ctrl, sc, episodes, seed, progress=False, bar=bar)
-                results[(method, sc)] = res
-                recs += res.records
-                panels.setdefault(sc, []).append((res.snapshot, res.trails, label))
-                note = "privileged" if method == "orca" else ""
-                if len(scenarios) > 1:
-                    rows.append(_table_row(env_name, sc, label, res.metrics, None, note))
-            m = aggregate(recs)
-            pooled = "+".join(scenarios)
-            rows.append(_table_row(env_name, pooled, label, m, paper, note))
+        results = _run_jobs(jobs, controllers, episodes, seed, workers, torch_threads, bar)
+
+    rows, panels = [], {}
+    for env, method, label, entry in plan:
+        scenarios = ENVS[env]["scenarios"]
+        paper = paper_numbers(env, method)
+        env_name = f"Env. {env}"
+        if entry["status"] != "ok":
+            note = f"{entry['status']}: {entry['path']}"
+            rows.append(_table_row(env_name, "+".join(scenarios), label, None, paper, note))
+            continue
+        recs = []
+        note = "privileged" if method == "orca" else ""
+        for sc in scenarios:
+            res = results[(method, sc)]
+            recs += res.records
+            panels.setdefault(sc, []).append((res.snapshot, res.trails, label))
+            if len(scenarios) > 1:
+                rows.append(_table_row(env_name, sc, label, res.metrics, None, note))
+        rows.append(_table_row(env_name, "+".join(scenarios), label, aggregate(recs), paper, note))
 
     files = []
     for sc, pans in panels.items():
