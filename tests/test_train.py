@@ -129,6 +129,20 @@ def test_two_epoch_run_writes_all_files(tmp_path, method):
     assert pol.method == method and pol.n_frames == 3
 
 
+@pytest.mark.parametrize("bf16", [False, True])
+def test_same_seed_gives_the_same_run_bit_for_bit(tmp_path, bf16):
+    """What `lognav train` on a fresh clone relies on to retrain the shipped model (seed in the config)."""
+    a = Trainer(tiny(bf16=bf16, threads=2), tmp_path / "a")
+    a.train(progress=False)
+    b = Trainer(tiny(bf16=bf16, threads=2), tmp_path / "b")
+    b.train(progress=False)
+    for x, y in zip(a.model.state_dict().values(), b.model.state_dict().values(), strict=True):
+        assert torch.equal(x, y)
+    c = Trainer(tiny(bf16=bf16, threads=2, seed=1), tmp_path / "c")
+    c.train(progress=False)
+    assert not torch.equal(a.model.log_std, c.model.log_std)
+
+
 def test_resume_continues_epochs_and_optimizer_state(tmp_path):
     t = Trainer(tiny(), tmp_path)
     t.train(progress=False)

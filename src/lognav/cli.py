@@ -73,12 +73,14 @@ def _cmd_train(args) -> int:
         "bf16": True if args.bf16 else None,
     }
     if args.resume:
+        if args.seed is not None:
+            raise SystemExit("lognav train: --seed starts a new run; a resumed run keeps its seed")
         trainer = Trainer.resume(args.resume, **overrides)
         print(f"resuming {args.resume} at epoch {trainer.epoch}")
     else:
         if not args.config:
             raise SystemExit("lognav train: give --config FILE or --resume RUN_DIR")
-        cfg = load_config(args.config, **overrides)
+        cfg = load_config(args.config, **overrides, seed=args.seed)
         out = args.out or f"runs/{cfg.name}"
         trainer = Trainer(cfg, out)
         print(f"training {cfg.name} ({cfg.method}) into {out}")
@@ -130,6 +132,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--resume", metavar="RUN_DIR", help="continue the run in RUN_DIR from its latest checkpoint"
     )
     s.add_argument("--bf16", action="store_true", help="bfloat16 autocast in the PPO update (faster on CPU)")
+    s.add_argument("--seed", type=int, help="override the config's seed (a new run only)")
     s.set_defaults(fn=_cmd_train)
 
     s = sub.add_parser("ship", help="a run's best checkpoint -> models/<name>.{pt,onnx,csv,png,md}")
