@@ -14,13 +14,17 @@ EXTRA=${EXTRA:-"logmap-comb1-retrain=logmap-comb1@0 logmap-comb1-seed1=logmap-co
 
 train() {  # out_name config_name seed("" = the config's)
   local dir="$RUNS/$1"
-  if [[ -f "$dir/latest.pt" ]]; then
+  if [[ -f "$dir/DONE" ]]; then
+    echo "== $(date -u +%T) $1 already done"
+    return
+  elif [[ -f "$dir/latest.pt" ]]; then
     echo "== $(date -u +%T) resume $1"
     "$LOGNAV" train --resume "$dir"
   else
     echo "== $(date -u +%T) start $1"
     "$LOGNAV" train --config "configs/$2.yaml" --out "$dir" ${3:+--seed "$3"}
   fi
+  date -u +%FT%TZ > "$dir/DONE"
 }
 
 for name in $ORDER; do train "$name" "$name" ""; done
