@@ -128,7 +128,7 @@ def ros(tmp_path):
 
 @pytest.fixture(scope="module")
 def policy_onnx(tmp_path_factory):
-    """An untrained log-map policy exported to ONNX (no trained policy is shipped yet): for the wiring."""
+    """An untrained log-map policy exported to ONNX: for the wiring (the shipped one drives below)."""
     import torch
 
     from lognav.deploy.export import export_onnx
@@ -271,11 +271,15 @@ def test_policy_node_drives_the_simulated_robot(ros, policy_onnx):
     assert rob["path_length"] > 0.1, r
 
 
-def test_node_drives_the_simulated_robot_to_its_goal(ros):
+SHIPPED_COMB2 = Path(__file__).parents[1] / "models" / "logmap-comb2.onnx"
+
+
+@pytest.mark.parametrize("policy", [str(SHIPPED_COMB2), "reactive"], ids=["shipped-logmap-comb2", "reactive"])
+def test_node_drives_the_simulated_robot_to_its_goal(ros, policy):
     """End to end through ROS in real_static: the sim publishes a 360-degree 8 m scan, odometry and the
-    goal; the node (the scripted reactive controller behind the same interface: no trained policy is
-    shipped yet) drives the robot to its goal without a collision."""
-    node = ros.lognav("node", "ros-node", "--policy", "reactive")
+    goal; the node (the shipped Comb2 log-map policy, the one the paper deploys, and the scripted reactive
+    controller behind the same interface) drives the robot to its goal without a collision."""
+    node = ros.lognav("node", "ros-node", "--policy", policy)
     sim = ros.lognav("sim", "ros-sim", "--scenario", "real_static", "--lidar", "360", "--max-time", "35")
     r = _sim_result(ros, sim, 70)
     assert node.poll() is None, ros.logs()

@@ -5,7 +5,8 @@
 - `<name>.onnx`: `lognav export` of it (verified against torch).
 - `<name>.csv` / `<name>.png`: the training log (one row per epoch) and its curves.
 - `<name>.md`: the model card: config, seed, epochs, samples, wall time, hardware, curve, and the
-  evaluation rows of this model in a `lognav reproduce` table (`--table reproduce/table2.json`).
+  evaluation rows of this model in a `lognav reproduce` table (`--table reproduce/table2.json`);
+  a `NOTES.md` in the run directory (what happened during the run) is copied into it.
 
 This module sits on top of everything (train artefacts, eval tables, deploy export): nothing imports it
 but the CLI.
@@ -185,6 +186,15 @@ def ship(
             f"- ONNX export: max |onnx - torch| {onnx_info.get('max_abs_diff_command', float('nan')):.2g} "
             "on the command"
         )
+    if cfg.get("curriculum"):
+        cur = cfg["curriculum"]
+        card.append(
+            f"- curriculum: {', '.join(w['scenario'] for w in cur['early'])} until epoch {cur['switch_epoch']}, "
+            f"then {', '.join(w['scenario'] for w in cfg['scenarios'])}"
+        )
+    notes = run_dir / "NOTES.md"
+    if notes.is_file():
+        card += ["", "## Notes on this run", "", notes.read_text().strip()]
     card += [
         "",
         "## Training curve",
