@@ -66,7 +66,8 @@ def test_ship_writes_every_file_and_a_card_with_the_evaluation(run_dir, tmp_path
     assert "| Env. c | circle2 | logarithmic map | 0.500 |" in card
     assert "map-based" not in card  # only this model's rows (and ORCA's)
     rec = torch.load(tmp_path / "models" / "logmap-comb1.pt", weights_only=True)
-    assert "optimizers" not in rec and rec["shipped"]["epochs_trained"] == 2
+    assert "optimizers" not in rec and rec["shipped"]["epochs_trained"] == 2 and rec["parts"] == "actor"
+    assert not any(k.startswith("critic.") for k in rec["model"])
 
 
 def test_shipped_checkpoint_acts_like_the_runs_best(run_dir, tmp_path):
@@ -75,6 +76,8 @@ def test_shipped_checkpoint_acts_like_the_runs_best(run_dir, tmp_path):
     rng = np.random.default_rng(0)
     obs = {"frames": rng.random((5, 3, 48, 48), np.float32), "goal": rng.random((5, 3), np.float32)}
     np.testing.assert_array_equal(a.act(obs), b.act(obs))
+    with pytest.raises(RuntimeError, match="no value network"):
+        b.model.value(torch.as_tensor(obs["frames"]), torch.as_tensor(obs["goal"]))
 
 
 def test_ship_names_a_directory_that_is_not_a_run(tmp_path, capsys):

@@ -1,7 +1,9 @@
 """Ship a trained run as a model: `models/<name>.{pt,onnx,csv,png,md}` (`lognav ship RUN_DIR`).
 
-- `<name>.pt`: the run's best checkpoint without its optimizer state (network, config, epoch, samples,
-  wall time, test reach), readable by `lognav.policy.load_policy` and `lognav eval --policy`.
+- `<name>.pt`: the run's best checkpoint as a policy-only record (policy network and log-std; no value
+  network, no optimizer state: the sensor-level network is 15.9 MB with its critic), with the config,
+  epoch, samples, wall time and test reach; readable by `lognav.policy.load_policy`, `lognav eval
+  --policy` and `lognav export`. Training resumes from the run's latest.pt, not from this.
 - `<name>.onnx`: `lognav export` of it (verified against torch).
 - `<name>.csv` / `<name>.png`: the training log (one row per epoch) and its curves.
 - `<name>.md`: the model card: config, seed, epochs, samples, wall time, hardware, curve, and the
@@ -27,7 +29,7 @@ from lognav.errors import LognavError
 from lognav.eval.paper import ENVS, METHOD_LABELS
 from lognav.eval.report import markdown
 from lognav.eval.reproduce import TABLE_HEADERS, table_cells
-from lognav.policy.checkpoint import atomic_torch_save, read_checkpoint
+from lognav.policy.checkpoint import atomic_torch_save, policy_record, read_checkpoint
 
 SHIP_KEYS = ("config", "epoch", "samples", "wall_time", "best_reach", "last_reach")
 
@@ -141,7 +143,9 @@ def ship(
     hw = hardware()
     models_dir.mkdir(parents=True, exist_ok=True)
 
-    rec = {k: best[k] for k in ("format", "method", "frame_shape", "n_frames", "channels", "model")}
+    rec = policy_record(
+        {k: best[k] for k in ("format", "method", "frame_shape", "n_frames", "channels", "model")}
+    )
     rec.update({k: best.get(k) for k in SHIP_KEYS})
     rec["shipped"] = {
         "run": str(run_dir),

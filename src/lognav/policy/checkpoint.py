@@ -49,11 +49,23 @@ def model_record(model: ActorCritic) -> dict:
 
 
 def build_model(record: dict) -> ActorCritic:
+    """The network of a checkpoint record; `parts: "actor"` (a shipped model) gives one without a critic."""
     model = ActorCritic(
         record["method"], tuple(record["frame_shape"]), record["n_frames"], tuple(record["channels"])
     )
+    if record.get("parts") == "actor":
+        model.drop_critic()
     model.load_state_dict(record["model"])
     return model
+
+
+def policy_record(record: dict) -> dict:
+    """A checkpoint record reduced to what inference needs: the policy network and log-std, no critic,
+    no optimizer state (`parts: "actor"`); other keys are kept. About half the size of the weights."""
+    rec = {k: v for k, v in record.items() if k != "optimizers"}
+    rec["model"] = {k: v for k, v in record["model"].items() if not k.startswith("critic.")}
+    rec["parts"] = "actor"
+    return rec
 
 
 def read_checkpoint(path: str | Path) -> dict:

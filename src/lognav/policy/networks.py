@@ -108,10 +108,20 @@ class ActorCritic(nn.Module):
         return torch.distributions.Normal(mean, self.log_std.exp().expand_as(mean))
 
     def value(self, frames, goal) -> torch.Tensor:
+        if self.critic is None:
+            raise RuntimeError(
+                "this network came from a policy-only checkpoint (a shipped model): it has no value network; "
+                "resume training from the run's latest.pt"
+            )
         return self.critic(frames, goal).squeeze(-1)
+
+    def drop_critic(self) -> ActorCritic:
+        """Remove the value network (inference only: the shipped models carry the policy alone)."""
+        self.critic = None
+        return self
 
     def policy_parameters(self):
         return list(self.actor.parameters()) + [self.log_std]
 
     def value_parameters(self):
-        return list(self.critic.parameters())
+        return [] if self.critic is None else list(self.critic.parameters())
