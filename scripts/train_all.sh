@@ -3,7 +3,7 @@
 # extra runs in EXTRA (default: the logmap-comb1 retrain from its config, seed 0 uninterrupted, and seed 1,
 # which measure retrain reproducibility and seed variance).
 # Resumable: rerun the script and each run continues from its latest.pt; finished runs are skipped.
-# Usage: nohup scripts/train_all.sh > runs/train_all.log 2>&1 &
+# Usage: mkdir -p runs && nohup scripts/train_all.sh > runs/train_all.log 2>&1 &
 #   ORDER="logmap-comb1 ..." EXTRA="out_name=config_name@seed ..." RUNS=runs scripts/train_all.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
