@@ -5,6 +5,7 @@ import json
 import numpy as np
 import pytest
 import torch
+from test_train import TINY as TRAIN_TINY
 
 from lognav.cli import main
 from lognav.policy import load_policy
@@ -12,22 +13,8 @@ from lognav.ship import ShipError, ship
 from lognav.train import Trainer
 from lognav.train.config import validate_config
 
-TINY = {
-    "name": "logmap-comb1",
-    "method": "logmap",
-    "scenarios": [{"scenario": "cross", "worlds": 1}],
-    "epochs": 2,
-    "steps_per_epoch": 64,
-    "minibatch_size": 32,
-    "update_epochs": 1,
-    "workers": 0,
-    "threads": 1,
-    "eval_every": 1,
-    "eval_episodes": 1,
-    "eval_scenarios": ["real_static"],
-    "channels": [4, 8, 8],
-    "seed": 3,
-}
+# the trainer tests' tiny run, named like a shipped model so that its card gets Table II rows
+TINY = {**TRAIN_TINY, "name": "logmap-comb1", "scenarios": [{"scenario": "cross", "worlds": 1}], "seed": 3}
 
 
 @pytest.fixture(scope="module")
