@@ -104,8 +104,7 @@ def plot_run(rows: list[dict], path: Path, title: str) -> Path:
 def _eval_section(name: str, method: str, combo: str, table: Path | None) -> list[str]:
     if table is None:
         return ["No evaluation table given (`lognav ship RUN_DIR --table reproduce/table2.json`)."]
-    data = json.loads(Path(table).read_text())
-    rows = data["rows"] if isinstance(data, dict) else data
+    rows = json.loads(Path(table).read_text())["rows"]
     envs = [e for e, spec in ENVS.items() if spec["combo"] == combo]
     labels = {METHOD_LABELS[method], "ORCA (privileged)"}
     keep = [r for r in rows if r["env"] in {f"Env. {e}" for e in envs} and r["method"] in labels]
@@ -181,7 +180,8 @@ def ship(
         f"{best['wall_time'] / 60:.1f} min), the best in-training test reach rate "
         f"{best['best_reach']:.3f} on {', '.join(cfg.get('eval_scenarios') or [])} "
         f"({cfg.get('eval_episodes')} deterministic episodes each, every {cfg.get('eval_every')} epochs)",
-        f"- hardware: {hw['cpu']}, {hw['logical_cores']} logical cores, {hw['gpu']}; Python {hw['python']}, "
+        "- hardware (the machine that ran `lognav ship`; the trainer has no GPU path): "
+        f"{hw['cpu']}, {hw['logical_cores']} logical cores, {hw['gpu']}; Python {hw['python']}, "
         f"torch {hw['torch']}; bf16 autocast {'on' if cfg.get('bf16') else 'off'} in the update",
         f"- retrain: `lognav train --config configs/{name}.yaml` (then `lognav ship runs/{name}`)",
     ]
