@@ -23,7 +23,9 @@ def _cmd_demo(args) -> int:
 
     from lognav.eval.animate import render_episode
 
-    r = render_episode("goal-seek", args.scenario, args.seed, Path(args.out) / f"{args.scenario}_goal-seek.gif")
+    r = render_episode(
+        "goal-seek", args.scenario, args.seed, Path(args.out) / f"{args.scenario}_goal-seek.gif"
+    )
     print(
         f"{r['scenario']} seed {r['seed']}: goal-seek controller, {r['steps']} steps: arrived {r['arrived']}, "
         f"collided {r['collided']}, timed out {r['timed_out']} of {r['robots']} robots"
@@ -71,6 +73,7 @@ def _cmd_train(args) -> int:
         "backend": args.backend,
         "address": args.address,
         "bf16": True if args.bf16 else None,
+        "device": args.device,
     }
     if args.resume:
         if args.seed is not None:
@@ -84,7 +87,7 @@ def _cmd_train(args) -> int:
         out = args.out or f"runs/{cfg.name}"
         trainer = Trainer(cfg, out)
         print(f"training {cfg.name} ({cfg.method}) into {out}")
-    row = trainer.train()
+    row = trainer.train(minutes=args.minutes)
     print(f"done: epoch {row.get('epoch', trainer.epoch)}, best test reach rate {trainer.best_reach:.3f}")
     return 0
 
@@ -133,6 +136,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--bf16", action="store_true", help="bfloat16 autocast in the PPO update (faster on CPU)")
     s.add_argument("--seed", type=int, help="override the config's seed (a new run only)")
+    s.add_argument(
+        "--device", choices=["cpu", "cuda"], help="where the PPO update runs (workers stay on CPU)"
+    )
+    s.add_argument(
+        "--minutes", type=float, help="also stop after this many minutes (checkpointed; --resume goes on)"
+    )
     s.set_defaults(fn=_cmd_train)
 
     s = sub.add_parser("ship", help="a run's best checkpoint -> models/<name>.{pt,onnx,csv,png,md}")

@@ -55,7 +55,7 @@ def hardware() -> dict:
         "logical_cores": os.cpu_count(),
         "python": platform.python_version(),
         "torch": str(torch.__version__),
-        "gpu": "none (CPU only)",
+        "gpu": torch.cuda.get_device_name(0) if torch.cuda.is_available() else "none (CPU only)",
     }
 
 
@@ -180,9 +180,10 @@ def ship(
         f"{best['wall_time'] / 60:.1f} min), the best in-training test reach rate "
         f"{best['best_reach']:.3f} on {', '.join(cfg.get('eval_scenarios') or [])} "
         f"({cfg.get('eval_episodes')} deterministic episodes each, every {cfg.get('eval_every')} epochs)",
-        "- hardware (the machine that ran `lognav ship`; the trainer has no GPU path): "
+        "- hardware (the machine that ran `lognav ship`): "
         f"{hw['cpu']}, {hw['logical_cores']} logical cores, {hw['gpu']}; Python {hw['python']}, "
-        f"torch {hw['torch']}; bf16 autocast {'on' if cfg.get('bf16') else 'off'} in the update",
+        f"torch {hw['torch']}; PPO update on {cfg.get('device', 'cpu')}, bf16 autocast "
+        f"{'on' if cfg.get('bf16') else 'off'}",
         f"- retrain: `lognav train --config configs/{name}.yaml` (then `lognav ship runs/{name}`)",
     ]
     if onnx_info:

@@ -77,6 +77,9 @@ class TrainConfig(_Strict):
         default=None, description="Ray cluster address (backend ray); None: local Ray"
     )
     threads: int = Field(default=2, ge=1, description="torch threads of the learner")
+    device: Literal["cpu", "cuda"] = Field(
+        default="cpu", description="where the PPO update runs (the rollout workers always run on CPU)"
+    )
     bf16: bool = Field(
         default=False, description="bfloat16 autocast in the update (~1.7x on CPU; off until shown to learn)"
     )

@@ -16,9 +16,10 @@ class NonFiniteLossError(FloatingPointError):
 def ppo_losses(model: ActorCritic, frames, goal, act, old_logp, adv, ret, clip: float, bf16: bool = False):
     """Per-minibatch losses: (policy loss, value loss, entropy, approx KL, clip fraction, ratio).
 
-    bf16: run the networks under CPU bfloat16 autocast; log-probs, ratios and losses stay float32.
+    bf16: run the networks under bfloat16 autocast (on the device the frames are on); log-probs, ratios and
+    losses stay float32.
     """
-    with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
+    with torch.autocast(frames.device.type, dtype=torch.bfloat16, enabled=bf16):
         mean = model.actor(frames, goal)
         value = model.value(frames, goal)
     mean, value = mean.float(), value.float()
@@ -43,7 +44,7 @@ def ppo_update(model, pi_opt, v_opt, batch: dict, cfg, rng: np.random.Generator)
     n = batch["act"].shape[0]
     stats = {"pi_loss": [], "v_loss": [], "entropy": [], "kl": [], "clipfrac": []}
     for _ in range(cfg.update_epochs):
-        perm = torch.as_tensor(rng.permutation(n))
+        perm = torch.as_tensor(rng.permutation(n)).to(batch["act"].device)
         kls = []
         for s in range(0, n, cfg.minibatch_size):
             mb = perm[s : s + cfg.minibatch_size]

@@ -12,6 +12,7 @@ worlds restart from fresh episodes seeded by (seed, epoch).
 
 from __future__ import annotations
 
+import copy
 import csv
 import math
 import time
@@ -69,6 +70,16 @@ def assign_worlds(cfg: TrainConfig, epoch: int) -> list[list[str]]:
     return [names[i::n] or names[:1] for i in range(n)]
 
 
+def learner_device(name: str) -> torch.device:
+    """The device of the PPO update; a clear error where CUDA is asked for and this torch has none."""
+    if name == "cuda" and not torch.cuda.is_available():
+        raise TrainingError(
+            f"device: cuda, but this torch ({torch.__version__}) sees no CUDA GPU; use device: cpu or install a "
+            "CUDA build of torch"
+        )
+    return torch.device(name)
+
+
 class Trainer:
     def __init__(self, cfg: TrainConfig, run_dir: str | Path, resume: bool = False):
         self.cfg = cfg
@@ -78,8 +89,12 @@ class Trainer:
         torch.manual_seed(cfg.seed)
         self.model = make_model(cfg.model_dump())
         torch.set_flush_denormal(True)
-        self.pi_opt = torch.optim.Adam(self.model.policy_parameters(), lr=cfg.lr_policy)
-        self.v_opt = torch.optim.Adam(self.model.value_parameters(), lr=cfg.lr_value)
+        self.device = learner_device(cfg.device)
+        # self.model (CPU) is what workers, tests and checkpoints read; the update runs on self.learner,
+        # the same object on CPU, a copy on the GPU (its weights are copied back after every update)
+        self.learner = self.model if self.device.type == "cpu" else copy.deepcopy(self.model).to(self.device)
+        self.pi_opt = torch.optim.Adam(self.learner.policy_parameters(), lr=cfg.lr_policy)
+        self.v_opt = torch.optim.Adam(self.learner.value_parameters(), lr=cfg.lr_value)
         self.epoch = 0
         self.samples = 0
         self.wall = 0.0
@@ -118,6 +133,8 @@ class Trainer:
     def _load(self, path: Path) -> None:
         rec = read_checkpoint(path)
         self.model.load_state_dict(rec["model"])
+        if self.learner is not self.model:
+            self.learner.load_state_dict(rec["model"])
         self.pi_opt.load_state_dict(rec["optimizers"]["policy"])
         self.v_opt.load_state_dict(rec["optimizers"]["value"])
         self.epoch, self.samples, self.wall = rec["epoch"], rec["samples"], rec["wall_time"]
@@ -132,7 +149,7 @@ class Trainer:
             "frames": frames,
             **{k: np.concatenate([p[k] for p in parts]) for k in ("goal", "act", "logp", "adv", "ret")},
         }
-        return {k: torch.as_tensor(v) for k, v in b.items()}
+        return {k: torch.as_tensor(v).to(self.device) for k, v in b.items()}
 
     def _log_row(self, row: dict) -> None:
         path = self.run_dir / "log.csv"
@@ -147,10 +164,15 @@ class Trainer:
                 if k != "epoch" and isinstance(v, int | float) and math.isfinite(v):
                     self.tb.add_scalar(k, v, row["epoch"])
 
-    def train(self, epochs: int | None = None, progress: bool = True) -> dict:
-        """Train until `epochs` (default cfg.epochs) epochs are done in total; returns the last log row."""
+    def train(self, epochs: int | None = None, progress: bool = True, minutes: float | None = None) -> dict:
+        """Train until `epochs` (default cfg.epochs) epochs are done in total; returns the last log row.
+
+        minutes: also stop after the epoch that passes this many minutes of wall time in this call (latest.pt
+        then holds that epoch; `resume` goes on from it).
+        """
         cfg = self.cfg
         target = cfg.epochs if epochs is None else epochs
+        deadline = None if minutes is None else time.perf_counter() + 60.0 * minutes
         try:
             from torch.utils.tensorboard import SummaryWriter
 
@@ -178,15 +200,17 @@ class Trainer:
                 t_collect = time.perf_counter() - t_start
                 t0 = time.perf_counter()
                 batch = self._batch(parts)
-                self.model.train()
+                self.learner.train()
                 try:
-                    stats = ppo_update(self.model, self.pi_opt, self.v_opt, batch, cfg, self.rng)
+                    stats = ppo_update(self.learner, self.pi_opt, self.v_opt, batch, cfg, self.rng)
                 except NonFiniteLossError as e:
                     raise TrainingError(
                         f"{cfg.name}: epoch {self.epoch + 1}: {e}; stopped, {self.run_dir / 'latest.pt'} holds the "
                         f"last good state (epoch {self.epoch})"
                     ) from None
-                self.model.eval()
+                self.learner.eval()
+                if self.learner is not self.model:
+                    self.model.load_state_dict(self.learner.state_dict())
                 t_update = time.perf_counter() - t0
                 self.epoch += 1
                 n = int(batch["act"].shape[0])
@@ -227,7 +251,8 @@ class Trainer:
                 improved = math.isfinite(reach) and reach > self.best_reach
                 if improved:
                     self.best_reach = reach
-                if self.epoch % cfg.checkpoint_every == 0 or self.epoch == target:
+                out_of_time = deadline is not None and time.perf_counter() >= deadline
+                if self.epoch % cfg.checkpoint_every == 0 or self.epoch == target or out_of_time:
                     atomic_torch_save(self._record(), self.run_dir / "latest.pt")
                 if improved:
                     atomic_torch_save(self._record(), self.run_dir / "best.pt")
@@ -239,6 +264,8 @@ class Trainer:
                     test=f"{self.last_reach:.2f}",
                     sps=f"{row['samples_per_s']:.0f}",
                 )
+                if out_of_time:
+                    break
         finally:
             bar.close()
             backend.close()
