@@ -1,8 +1,9 @@
 """Cost of one PPO update pass by map conv widths, side by side in one run (the session-3 width choice).
 
-One pass = 2000 samples of (3, 48, 48) maps in minibatches of 500 through both networks (actor + critic):
-forward, a surrogate loss, backward, two Adam steps - what `update_epochs` multiplies. Random inputs (the
-cost does not depend on the values). Prints seconds per pass and the ratio to the first widths.
+One pass = the trainer's own `ppo_update` with `update_epochs: 1` over 2000 samples of (3, 48, 48) maps in
+minibatches of 500: both networks forward and backward, gradient clipping, two Adam steps - what
+`update_epochs` multiplies. Random inputs (the cost does not depend on the values). Prints seconds per
+pass and the ratio to the first widths.
 
     .venv/bin/python benchmarks/update_cost.py [--threads 2] [--repeats 3] [--fp32]
 """
@@ -12,41 +13,49 @@ from __future__ import annotations
 import argparse
 import time
 
+import numpy as np
 import torch
 
 from lognav.policy.networks import ActorCritic
+from lognav.train.config import validate_config
+from lognav.train.ppo import ppo_update
 
 WIDTHS = [(16, 32, 64), (8, 16, 32)]
 
 
 def pass_seconds(channels, bf16: bool, n: int = 2000, minibatch: int = 500, repeats: int = 3) -> float:
-    """Median seconds of one update pass over `n` samples (after one warm-up pass)."""
+    """Median seconds of one `ppo_update` pass over `n` samples (after one warm-up pass)."""
     torch.manual_seed(0)
     model = ActorCritic("logmap", (48, 48), 3, channels)
     pi_opt = torch.optim.Adam(model.policy_parameters(), 3e-4)
     v_opt = torch.optim.Adam(model.value_parameters(), 1e-3)
-    frames = (torch.rand(n, 3, 48, 48) > 0.5).float()
-    goal, act, ret = torch.randn(n, 3), torch.randn(n, 2), torch.randn(n)
-
-    def one_pass():
-        for s in range(0, n, minibatch):
-            mb = slice(s, s + minibatch)
-            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
-                mean = model.actor(frames[mb], goal[mb])
-                value = model.value(frames[mb], goal[mb])
-            dist = torch.distributions.Normal(mean.float(), model.log_std.exp())
-            loss = -dist.log_prob(act[mb]).sum(-1).mean() + 0.5 * (value.float() - ret[mb]).pow(2).mean()
-            pi_opt.zero_grad()
-            v_opt.zero_grad()
-            loss.backward()
-            pi_opt.step()
-            v_opt.step()
-
-    one_pass()
+    batch = {
+        "frames": (torch.rand(n, 3, 48, 48) > 0.5).float(),
+        "goal": torch.randn(n, 3),
+        "act": torch.randn(n, 2),
+        "logp": torch.randn(n),
+        "adv": torch.randn(n),
+        "ret": torch.randn(n),
+    }
+    # the shipped configs' update choices, one pass (what `update_epochs` multiplies)
+    cfg = validate_config(
+        {
+            "name": "update-cost",
+            "method": "logmap",
+            "scenarios": [{"scenario": "crowd"}],
+            "update_epochs": 1,
+            "minibatch_size": minibatch,
+            "steps_per_epoch": n,
+            "target_kl": None,
+            "bf16": bf16,
+        }
+    )
+    rng = np.random.default_rng(0)
+    ppo_update(model, pi_opt, v_opt, batch, cfg, rng)
     times = []
     for _ in range(repeats):
         t0 = time.perf_counter()
-        one_pass()
+        ppo_update(model, pi_opt, v_opt, batch, cfg, rng)
         times.append(time.perf_counter() - t0)
     return sorted(times)[len(times) // 2]
 
