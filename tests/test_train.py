@@ -288,3 +288,26 @@ def test_minutes_stops_after_the_epoch_past_the_deadline_and_resume_goes_on(tmp_
     assert r.epoch == 1  # latest.pt was written at the stop, although checkpoint_every is 10
     r.train(progress=False, epochs=2)
     assert [int(x["epoch"]) for x in csv.DictReader(open(tmp_path / "log.csv"))] == [1, 2]
+
+
+@pytest.mark.parametrize("workers", [0, 2])
+def test_resumed_run_is_the_uninterrupted_run_bit_for_bit(tmp_path, workers):
+    """latest.pt holds the workers' worlds, frame stacks and random streams and the update's stream."""
+    whole = Trainer(tiny(epochs=3, workers=workers), tmp_path / "whole")
+    whole.train(progress=False)
+    part = Trainer(tiny(epochs=3, workers=workers), tmp_path / "part")
+    part.train(epochs=2, progress=False)
+    resumed = Trainer.resume(tmp_path / "part")
+    resumed.train(progress=False)
+    for a, b in zip(whole.model.state_dict().values(), resumed.model.state_dict().values(), strict=True):
+        assert torch.equal(a, b)
+    rows = [list(csv.DictReader(open(tmp_path / d / "log.csv"))) for d in ("whole", "part")]
+    assert [r["EpRet"] for r in rows[0]] == [r["EpRet"] for r in rows[1]]
+
+
+def test_resume_with_another_worker_count_restarts_the_worlds(tmp_path, capsys):
+    Trainer(tiny(workers=0), tmp_path).train(progress=False)
+    r = Trainer.resume(tmp_path, epochs=3, workers=2)
+    r.train(progress=False)
+    assert r.epoch == 3
+    assert "restart from fresh episodes" in capsys.readouterr().out

@@ -197,6 +197,14 @@ def ship(
             f"- curriculum: {', '.join(w['scenario'] for w in cur['early'])} until epoch {cur['switch_epoch']}, "
             f"then {', '.join(w['scenario'] for w in cfg['scenarios'])}"
         )
+    pre = latest.get("pretrained")
+    if pre:
+        card.append(
+            f"- imitation warm start (config `pretrain`) before epoch 1: {pre['samples']:,} ORCA robot-steps "
+            f"({pre['episodes']} episodes, {pre['arrived']} of {pre['robot_episodes']} robots arrived and were "
+            f"kept), {pre['passes']} cloning passes, final cloning loss {pre['bc_loss']:.3f}, "
+            f"{pre['total_s'] / 60:.1f} min (included in the wall time above)"
+        )
     notes = run_dir / "NOTES.md"
     if notes.is_file():
         card += ["", "## Notes on this run", "", notes.read_text().strip()]

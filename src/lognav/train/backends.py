@@ -1,7 +1,8 @@
 """Where rollout workers run: in the learner process, in local processes, or as Ray actors.
 
-Every backend has `collect(state_dict, n_per_worker) -> list[batch]`, `set_worlds(assignments)` and
-`close()`. The local backend starts `spawn` processes (one torch thread each) talking over pipes; the Ray
+Every backend has `collect(state_dict, n_per_worker) -> list[batch]`, `set_worlds(assignments)`,
+`get_state() -> list[bytes]` / `set_state(states)` (the workers' worlds and random streams, for an exact
+resume) and `close()`. The local backend starts `spawn` processes (one torch thread each) talking over pipes; the Ray
 backend starts the same `RolloutWorker` class as actors on a Ray cluster (`address`, or a local one).
 """
 
@@ -23,6 +24,11 @@ def _worker_main(conn, cfg, wid, scenarios, seed):
                 conn.send(("ok", worker.collect(*arg)))
             elif cmd == "set_worlds":
                 worker.set_worlds(arg)
+                conn.send(("ok", None))
+            elif cmd == "get_state":
+                conn.send(("ok", worker.get_state()))
+            elif cmd == "set_state":
+                worker.set_state(arg)
                 conn.send(("ok", None))
             else:
                 break
@@ -48,6 +54,13 @@ class InProcessBackend:
     def set_worlds(self, assignments):
         for w, s in zip(self.workers, assignments, strict=True):
             w.set_worlds(s)
+
+    def get_state(self):
+        return [w.get_state() for w in self.workers]
+
+    def set_state(self, states):
+        for w, s in zip(self.workers, states, strict=True):
+            w.set_state(s)
 
     def close(self):
         pass
@@ -81,10 +94,18 @@ class LocalBackend:
         return [self._recv(c) for c in self.conns]
 
     def set_worlds(self, assignments):
-        for c, s in zip(self.conns, assignments, strict=True):
-            c.send(("set_worlds", s))
-        for c in self.conns:
-            self._recv(c)
+        self._each("set_worlds", assignments)
+
+    def get_state(self):
+        return self._each("get_state", [None] * len(self.conns))
+
+    def set_state(self, states):
+        self._each("set_state", states)
+
+    def _each(self, cmd, args):
+        for c, a in zip(self.conns, args, strict=True):
+            c.send((cmd, a))
+        return [self._recv(c) for c in self.conns]
 
     def close(self):
         for c in self.conns:
@@ -120,6 +141,12 @@ class RayBackend:
 
     def set_worlds(self, assignments):
         self.ray.get([w.set_worlds.remote(s) for w, s in zip(self.workers, assignments, strict=True)])
+
+    def get_state(self):
+        return self.ray.get([w.get_state.remote() for w in self.workers])
+
+    def set_state(self, states):
+        self.ray.get([w.set_state.remote(s) for w, s in zip(self.workers, states, strict=True)])
 
     def close(self):
         for w in self.workers:

@@ -35,6 +35,22 @@ class Curriculum(_Strict):
     early: list[WorldSpec] = Field(min_length=1)
 
 
+class Pretrain(_Strict):
+    """Imitation warm start before the first PPO epoch (`lognav.train.imitation`): clone ORCA's commands."""
+
+    expert: Literal["orca"] = Field(
+        default="orca", description="the privileged ORCA baseline labels the data"
+    )
+    samples: int = Field(default=40000, ge=1, description="kept robot-steps of demonstrations")
+    epochs: int = Field(default=12, ge=1, description="passes of behaviour cloning over the demonstrations")
+    noise: tuple[float, float] = Field(
+        default=(0.1, 0.3), description="std of the noise on the executed command (v m/s, w rad/s), DART"
+    )
+    keep: Literal["arrived", "all"] = Field(
+        default="arrived", description="drop robots ORCA did not bring home"
+    )
+
+
 class TrainConfig(_Strict):
     name: str = Field(description="run name (default: the config file's stem)")
     method: Literal["logmap", "gridmap", "sensor", "angular"]
@@ -42,6 +58,7 @@ class TrainConfig(_Strict):
         min_length=1, description="Comb1 = crowd + circle, Comb2 = crowd + narrow"
     )
     curriculum: Curriculum | None = None
+    pretrain: Pretrain | None = Field(default=None, description="ours: optional ORCA imitation warm start")
     respawn: bool = Field(
         default=True, description="finished robots get a new start/goal (more samples/step)"
     )

@@ -10,6 +10,7 @@ The same class runs in-process, in a local process (`backends.LocalBackend`) or 
 
 from __future__ import annotations
 
+import pickle
 import time
 
 import numpy as np
@@ -53,6 +54,29 @@ class RolloutWorker:
             self.builders.append(b)
             self.obs.append(b.reset(w.scans, w.poses, w.goals))
         self.ep_ret = [np.zeros(w.n) for w in self.worlds]
+
+    def get_state(self) -> bytes:
+        """Everything the next `collect` depends on, pickled: the worlds mid-episode, the frame stacks, the
+        running episode returns and both random streams (checkpointed so that a resumed run is exact)."""
+        return pickle.dumps(
+            {
+                "scenarios": self.scenarios,
+                "worlds": self.worlds,
+                "builders": self.builders,
+                "obs": self.obs,
+                "ep_ret": self.ep_ret,
+                "rng": self.rng.bit_generator.state,
+                "torch_rng": torch.get_rng_state(),
+            }
+        )
+
+    def set_state(self, blob: bytes) -> None:
+        """Restore a `get_state()` (from the run's own latest.pt: it is a pickle, load only files you trust)."""
+        s = pickle.loads(blob)
+        self.scenarios, self.worlds, self.builders = s["scenarios"], s["worlds"], s["builders"]
+        self.obs, self.ep_ret = s["obs"], s["ep_ret"]
+        self.rng.bit_generator.state = s["rng"]
+        torch.set_rng_state(s["torch_rng"])
 
     def _reset_world(self, k: int) -> None:
         w = self.worlds[k]

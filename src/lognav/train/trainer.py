@@ -4,10 +4,13 @@ Run directory layout (everything a run needs to be understood and resumed):
   config.yaml      the full config of the run
   latest.pt        model + both optimizers + epoch + counters, written atomically every epoch
   best.pt          the checkpoint with the best test reach rate so far
+  pretrain.csv     the imitation warm start's passes (config `pretrain` only)
   log.csv          one row per epoch (EpRet, ReachRate, losses, KL, entropy, samples/s, wall time, time split)
   tb/              TensorBoard events
-Resume (`--resume RUN_DIR`) reloads latest.pt: the epoch count, the optimizers and the counters go on; the
-worlds restart from fresh episodes seeded by (seed, epoch).
+Resume (`--resume RUN_DIR`) reloads latest.pt: the epoch count, the optimizers and the counters go on, and
+so do the workers' worlds (mid-episode), frame stacks and random streams, and the update's random stream:
+a resumed run is the uninterrupted run, bit for bit. Resuming with another worker count (or a checkpoint
+without worker states) restarts the worlds from fresh episodes seeded by (seed, epoch).
 """
 
 from __future__ import annotations
@@ -100,11 +103,16 @@ class Trainer:
         self.wall = 0.0
         self.best_reach = -1.0
         self.last_reach = float("nan")
+        self.pretrained: dict | None = None  # statistics of the imitation warm start, once it has run
+        self._saved_workers: dict | None = None  # {"assignment", "states"} from latest.pt, until restored
+        rng_state = None
         if resume:
-            self._load(self.run_dir / "latest.pt")
+            rng_state = self._load(self.run_dir / "latest.pt")
         else:
             save_config(cfg, self.run_dir / "config.yaml")
         self.rng = np.random.default_rng([cfg.seed, self.epoch])
+        if rng_state is not None:
+            self.rng.bit_generator.state = rng_state
 
     @classmethod
     def resume(cls, run_dir: str | Path, **overrides) -> Trainer:
@@ -117,7 +125,8 @@ class Trainer:
         return cls(validate_config(data, str(run_dir / "config.yaml")), run_dir, resume=True)
 
     # -- checkpoints -------------------------------------------------------------------------------
-    def _record(self) -> dict:
+    def _record(self, workers: dict | None = None) -> dict:
+        """The checkpoint; `workers` ({"assignment", "states"}) only for latest.pt (exact resume)."""
         rec = model_record(self.model)
         rec.update(
             config=self.cfg.model_dump(mode="json"),
@@ -126,11 +135,15 @@ class Trainer:
             wall_time=self.wall,
             best_reach=self.best_reach,
             last_reach=self.last_reach,
+            pretrained=self.pretrained,
+            rng_state=self.rng.bit_generator.state,
+            workers=workers,
             optimizers={"policy": self.pi_opt.state_dict(), "value": self.v_opt.state_dict()},
         )
         return rec
 
-    def _load(self, path: Path) -> None:
+    def _load(self, path: Path) -> dict | None:
+        """Restore latest.pt; returns the update's random-stream state (None in older checkpoints)."""
         rec = read_checkpoint(path)
         self.model.load_state_dict(rec["model"])
         if self.learner is not self.model:
@@ -139,6 +152,60 @@ class Trainer:
         self.v_opt.load_state_dict(rec["optimizers"]["value"])
         self.epoch, self.samples, self.wall = rec["epoch"], rec["samples"], rec["wall_time"]
         self.best_reach, self.last_reach = rec["best_reach"], rec["last_reach"]
+        self.pretrained = rec.get("pretrained")
+        self._saved_workers = rec.get("workers")
+        return rec.get("rng_state")
+
+    # -- imitation warm start ----------------------------------------------------------------------
+    def _pretrain(self, progress: bool) -> None:
+        """Clone ORCA on the final-stage training scenarios (config `pretrain`), then save latest.pt."""
+        from lognav.train.imitation import collect_demonstrations, pretrain
+
+        cfg, pc = self.cfg, self.cfg.pretrain
+        t0 = time.perf_counter()
+        names = list(dict.fromkeys(w.scenario for w in cfg.scenarios))
+        demos = collect_demonstrations(
+            cfg.method,
+            cfg.n_frames,
+            names,
+            pc.samples,
+            noise=pc.noise,
+            keep=pc.keep,
+            gamma=cfg.gamma,
+            reward_scale=cfg.reward_scale,
+            seed=cfg.seed,
+            progress=progress,
+        )
+        try:
+            rows = pretrain(
+                self.learner,
+                demos,
+                epochs=pc.epochs,
+                minibatch_size=cfg.minibatch_size,
+                lr_policy=cfg.lr_policy,
+                lr_value=cfg.lr_value,
+                max_grad_norm=cfg.max_grad_norm,
+                bf16=cfg.bf16,
+                seed=cfg.seed,
+                progress=progress,
+            )
+        except FloatingPointError as e:
+            raise TrainingError(f"{cfg.name}: imitation warm start: {e}; nothing was saved") from None
+        if self.learner is not self.model:
+            self.model.load_state_dict(self.learner.state_dict())
+        with open(self.run_dir / "pretrain.csv", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0]))
+            w.writeheader()
+            w.writerows(rows)
+        wall = time.perf_counter() - t0
+        self.wall += wall
+        self.pretrained = {
+            **demos["stats"],
+            "passes": pc.epochs,
+            "bc_loss": rows[-1]["bc_loss"],
+            "total_s": wall,
+        }
+        atomic_torch_save(self._record(), self.run_dir / "latest.pt")
 
     # -- one epoch ---------------------------------------------------------------------------------
     def _batch(self, parts: list[dict]) -> dict:
@@ -172,6 +239,8 @@ class Trainer:
         """
         cfg = self.cfg
         target = cfg.epochs if epochs is None else epochs
+        if cfg.pretrain is not None and self.epoch == 0 and self.pretrained is None:
+            self._pretrain(progress)
         deadline = None if minutes is None else time.perf_counter() + 60.0 * minutes
         try:
             from torch.utils.tensorboard import SummaryWriter
@@ -182,10 +251,21 @@ class Trainer:
         n_workers = max(1, cfg.workers)
         per_worker = math.ceil(cfg.steps_per_epoch / n_workers)
         assignment = assign_worlds(cfg, self.epoch)
+        saved, self._saved_workers = self._saved_workers, None
+        if saved is not None and len(saved["states"]) == n_workers:
+            assignment = saved["assignment"]  # the loop below switches stage where the original run did
+        elif saved is not None:
+            tqdm.write(
+                f"{cfg.name}: latest.pt has {len(saved['states'])} worker states, this run {n_workers} workers: "
+                "the worlds restart from fresh episodes (the run goes on, but not as the original would have)"
+            )
+            saved = None
         seeds = [
             int(s) for s in np.random.default_rng([cfg.seed, self.epoch, 1]).integers(2**31, size=n_workers)
         ]
         backend = make_backend(cfg, assignment, seeds)
+        if saved is not None:
+            backend.set_state(saved["states"])
         row = {}
         bar = tqdm(total=target, initial=self.epoch, desc=cfg.name, unit="epoch", disable=not progress)
         try:
@@ -253,7 +333,8 @@ class Trainer:
                     self.best_reach = reach
                 out_of_time = deadline is not None and time.perf_counter() >= deadline
                 if self.epoch % cfg.checkpoint_every == 0 or self.epoch == target or out_of_time:
-                    atomic_torch_save(self._record(), self.run_dir / "latest.pt")
+                    workers = {"assignment": assignment, "states": backend.get_state()}
+                    atomic_torch_save(self._record(workers), self.run_dir / "latest.pt")
                 if improved:
                     atomic_torch_save(self._record(), self.run_dir / "best.pt")
                 self._log_row(row)

@@ -1,0 +1,93 @@
+"""ORCA imitation warm start: the demonstrations, the cloning loss, the trainer hook and its resume."""
+
+import csv
+
+import numpy as np
+import pytest
+import torch
+
+from lognav.policy import to_command
+from lognav.sensing import from_codes
+from lognav.train import ConfigError, Trainer
+from lognav.train.config import validate_config
+from lognav.train.imitation import collect_demonstrations, pretrain
+from lognav.train.rollout import make_model
+
+TINY = {
+    "name": "logmap-tinybc",
+    "method": "logmap",
+    "scenarios": [{"scenario": "cross", "worlds": 1}],
+    "epochs": 1,
+    "steps_per_epoch": 64,
+    "minibatch_size": 32,
+    "update_epochs": 1,
+    "workers": 0,
+    "threads": 1,
+    "eval_every": 1,
+    "eval_episodes": 1,
+    "eval_scenarios": ["real_static"],
+    "channels": [4, 8, 8],
+    "pretrain": {"samples": 300, "epochs": 2},
+}
+
+
+@pytest.mark.parametrize("method", ["logmap", "sensor"])
+def test_demonstrations_are_orca_commands_of_robots_that_arrived(method):
+    d = collect_demonstrations(method, 3, ["cross"], 300, seed=0, progress=False)
+    m = d["act"].shape[0]
+    assert m >= 300 and d["stats"]["samples"] == m
+    assert d["goal"].shape == (m, 3) and d["ret"].shape == (m,)
+    if method == "logmap":
+        assert d["frames"].dtype == np.uint8 and d["frames"].shape == (m, 3, 48, 48)
+        assert set(np.unique(from_codes(d["frames"]))) <= {0.0, 0.5, 1.0}
+    else:
+        assert d["frames"].dtype == np.float16 and d["frames"].shape == (m, 3, 960)
+    assert np.all(np.abs(d["act"]) <= 1.0)
+    cmd = to_command(d["act"])
+    assert cmd[:, 0].max() > 0.3  # ORCA drives at speed most of the way
+    # every kept robot arrived: its return ends with the arrival reward (+500 * 0.01 = 5)
+    assert d["stats"]["arrived"] > 0 and np.isfinite(d["ret"]).all() and d["ret"].max() >= 5.0
+
+
+def test_same_seed_same_demonstrations_and_bad_keep_is_an_error():
+    a = collect_demonstrations("angular", 3, ["cross"], 200, seed=3, progress=False)
+    b = collect_demonstrations("angular", 3, ["cross"], 200, seed=3, progress=False)
+    assert np.array_equal(a["act"], b["act"]) and np.array_equal(a["frames"], b["frames"])
+    with pytest.raises(ValueError, match="keep"):
+        collect_demonstrations("angular", 3, ["cross"], 10, keep="some", progress=False)
+
+
+def test_cloning_fits_the_demonstrations():
+    torch.manual_seed(0)
+    cfg = validate_config({**TINY, "method": "angular"})
+    model = make_model(cfg.model_dump())
+    d = collect_demonstrations("angular", 3, ["cross"], 400, seed=0, progress=False)
+    rows = pretrain(model, d, epochs=8, minibatch_size=64, lr_policy=1e-3, progress=False)
+    assert [r["epoch"] for r in rows] == list(range(1, 9))
+    assert rows[-1]["bc_loss"] < 0.5 * rows[0]["bc_loss"]
+    assert rows[-1]["v_loss"] < rows[0]["v_loss"]
+
+
+def test_trainer_pretrains_once_and_resume_does_not_repeat_it(tmp_path):
+    t = Trainer(validate_config(TINY), tmp_path)
+    t.train(progress=False)
+    rows = list(csv.DictReader(open(tmp_path / "pretrain.csv")))
+    assert [int(r["epoch"]) for r in rows] == [1, 2]
+    stats = torch.load(tmp_path / "latest.pt", weights_only=False)["pretrained"]
+    assert stats["samples"] >= 300 and stats["passes"] == 2
+    before = (tmp_path / "pretrain.csv").stat().st_mtime_ns
+    r = Trainer.resume(tmp_path, epochs=2)
+    assert r.pretrained == stats
+    r.train(progress=False)
+    assert (tmp_path / "pretrain.csv").stat().st_mtime_ns == before
+    assert r.epoch == 2
+    from lognav.ship import ship
+
+    ship(tmp_path, tmp_path / "models", export=False)
+    card = (tmp_path / "models" / "logmap-tinybc.md").read_text()
+    assert "imitation warm start" in card and f"{stats['samples']:,} ORCA robot-steps" in card
+
+
+def test_bad_pretrain_field_is_a_clear_config_error():
+    with pytest.raises(ConfigError, match="pretrain.expert"):
+        validate_config({**TINY, "pretrain": {"expert": "human"}})
