@@ -1,7 +1,8 @@
-"""Shared test helpers: hand-built worlds from inline scenario dicts."""
+"""Shared test helpers: hand-built worlds from inline scenario dicts; process state reset between tests."""
 
 import numpy as np
 import pytest
+import torch
 
 from lognav.scenarios.schema import Scenario
 from lognav.sim import World
@@ -45,3 +46,11 @@ def drive(world: World, action, steps: int):
             break
         world.step(act)
     return world
+
+
+@pytest.fixture(autouse=True)
+def _denormals_back_on():
+    """A Trainer sets `torch.set_flush_denormal(True)` for its process (a learner's choice); hypothesis
+    refuses to draw floats while subnormals are flushed, so every test starts with them on again."""
+    yield
+    torch.set_flush_denormal(False)

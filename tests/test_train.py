@@ -311,3 +311,11 @@ def test_resume_with_another_worker_count_restarts_the_worlds(tmp_path, capsys):
     r.train(progress=False)
     assert r.epoch == 3
     assert "restart from fresh episodes" in capsys.readouterr().out
+
+
+def test_best_checkpoint_ties_go_to_the_later_epoch(tmp_path, monkeypatch):
+    reaches = iter([0.5, 0.7, 0.7, 0.6])
+    monkeypatch.setattr("lognav.train.trainer.reach_rate", lambda *a, **k: next(reaches))
+    Trainer(tiny(epochs=4), tmp_path).train(progress=False)
+    best = torch.load(tmp_path / "best.pt", weights_only=True)
+    assert best["epoch"] == 3 and best["best_reach"] == 0.7

@@ -328,7 +328,8 @@ class Trainer:
                         for k in ("sim", "encode", "inference")
                     },
                 }
-                improved = math.isfinite(reach) and reach > self.best_reach
+                # ties go to the later checkpoint: the same measured reach after more training
+                improved = math.isfinite(reach) and reach >= self.best_reach
                 if improved:
                     self.best_reach = reach
                 out_of_time = deadline is not None and time.perf_counter() >= deadline
