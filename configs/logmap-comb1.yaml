@@ -7,6 +7,7 @@ scenarios:
   - {scenario: crowd, worlds: 2}
   - {scenario: circle, worlds: 2}
 respawn: true
+pretrain: {samples: 40000, epochs: 12}   # ORCA imitation warm start (lognav.train.imitation)
 seed: 0
 epochs: 150
 steps_per_epoch: 2000
@@ -23,7 +24,7 @@ norm_adv: true
 target_kl: 0.03
 reward_scale: 0.01
 log_std_init: -0.5
-channels: [16, 32, 64]
+channels: [8, 16, 32]
 n_frames: 3
 workers: 2
 backend: local
