@@ -7,6 +7,22 @@ import torch
 from lognav.scenarios.schema import Scenario
 from lognav.sim import World
 
+# The smallest training run that exercises everything (2 short epochs, in-process workers, tiny CNN).
+TINY_TRAIN = {
+    "method": "logmap",
+    "scenarios": [{"scenario": "cross", "worlds": 1}, {"scenario": "real_corridor", "worlds": 1}],
+    "epochs": 2,
+    "steps_per_epoch": 64,
+    "minibatch_size": 32,
+    "update_epochs": 1,
+    "workers": 0,
+    "threads": 1,
+    "eval_every": 1,
+    "eval_episodes": 1,
+    "eval_scenarios": ["real_static"],
+    "channels": [4, 8, 8],
+}
+
 
 def make_world(
     starts, goals, obstacles=(), walls=(), pedestrians=(), time_limit=30.0, bounds=(-10, -10, 10, 10), **kw

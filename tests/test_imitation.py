@@ -5,6 +5,7 @@ import csv
 import numpy as np
 import pytest
 import torch
+from conftest import TINY_TRAIN
 
 from lognav.policy import to_command
 from lognav.sensing import from_codes
@@ -14,19 +15,10 @@ from lognav.train.imitation import collect_demonstrations, pretrain
 from lognav.train.rollout import make_model
 
 TINY = {
+    **TINY_TRAIN,
     "name": "logmap-tinybc",
-    "method": "logmap",
     "scenarios": [{"scenario": "cross", "worlds": 1}],
     "epochs": 1,
-    "steps_per_epoch": 64,
-    "minibatch_size": 32,
-    "update_epochs": 1,
-    "workers": 0,
-    "threads": 1,
-    "eval_every": 1,
-    "eval_episodes": 1,
-    "eval_scenarios": ["real_static"],
-    "channels": [4, 8, 8],
     "pretrain": {"samples": 300, "epochs": 2},
 }
 

@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 import torch
+from conftest import TINY_TRAIN as TINY
 
 from lognav.policy import ActorCritic, from_command, load_policy, to_command
 from lognav.sim import V_MAX, W_MAX
@@ -13,21 +14,6 @@ from lognav.train import ConfigError, Trainer, TrainingError, load_config
 from lognav.train.config import validate_config
 from lognav.train.gae import compute_gae
 from lognav.train.ppo import ppo_losses
-
-TINY = {
-    "method": "logmap",
-    "scenarios": [{"scenario": "cross", "worlds": 1}, {"scenario": "real_corridor", "worlds": 1}],
-    "epochs": 2,
-    "steps_per_epoch": 64,
-    "minibatch_size": 32,
-    "update_epochs": 1,
-    "workers": 0,
-    "threads": 1,
-    "eval_every": 1,
-    "eval_episodes": 1,
-    "eval_scenarios": ["real_static"],
-    "channels": [4, 8, 8],
-}
 
 
 def tiny(**kw):
