@@ -80,6 +80,23 @@ def test_trainer_pretrains_once_and_resume_does_not_repeat_it(tmp_path):
     assert "imitation warm start" in card and f"{stats['samples']:,} ORCA robot-steps" in card
 
 
+def test_critic_warmup_epochs_leave_the_policy_as_cloned(tmp_path):
+    cfg = validate_config({**TINY, "epochs": 2, "pretrain": {**TINY["pretrain"], "critic_epochs": 1}})
+    t = Trainer(cfg, tmp_path)
+    t.train(epochs=0, progress=False)  # the warm start alone
+    cloned = [p.detach().clone() for p in t.model.policy_parameters()]
+    value = [p.detach().clone() for p in t.model.value_parameters()]
+    t.train(epochs=1, progress=False)
+    assert all(torch.equal(a, b) for a, b in zip(cloned, t.model.policy_parameters(), strict=True))
+    assert not all(torch.equal(a, b) for a, b in zip(value, t.model.value_parameters(), strict=True))
+    t.train(epochs=2, progress=False)  # epoch 2: PPO moves the policy again
+    assert not all(torch.equal(a, b) for a, b in zip(cloned, t.model.policy_parameters(), strict=True))
+    from lognav.ship import ship
+
+    ship(tmp_path, tmp_path / "models", export=False)
+    assert "critic warm-up: PPO epochs 1-1" in (tmp_path / "models" / "logmap-tinybc.md").read_text()
+
+
 def test_bad_pretrain_field_is_a_clear_config_error():
     with pytest.raises(ConfigError, match="pretrain.expert"):
         validate_config({**TINY, "pretrain": {"expert": "human"}})

@@ -205,6 +205,11 @@ def ship(
             f"kept), {pre['passes']} cloning passes, final cloning loss {pre['bc_loss']:.3f}, "
             f"{pre['total_s'] / 60:.1f} min (included in the wall time above)"
         )
+        critic_epochs = (cfg.get("pretrain") or {}).get("critic_epochs", 0)
+        if critic_epochs:
+            card.append(
+                f"- critic warm-up: PPO epochs 1-{critic_epochs} fit the value network only (policy frozen)"
+            )
     notes = run_dir / "NOTES.md"
     if notes.is_file():
         card += ["", "## Notes on this run", "", notes.read_text().strip()]

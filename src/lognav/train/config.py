@@ -49,6 +49,11 @@ class Pretrain(_Strict):
     keep: Literal["arrived", "all"] = Field(
         default="arrived", description="drop robots ORCA did not bring home"
     )
+    critic_epochs: int = Field(
+        default=0,
+        ge=0,
+        description="first PPO epochs that fit the value network only (the clone's own returns), policy frozen",
+    )
 
 
 class TrainConfig(_Strict):

@@ -36,9 +36,13 @@ def ppo_losses(model: ActorCritic, frames, goal, act, old_logp, adv, ret, clip: 
     return pg, v_loss, ent, kl, clipfrac, ratio
 
 
-def ppo_update(model, pi_opt, v_opt, batch: dict, cfg, rng: np.random.Generator) -> dict:
+def ppo_update(
+    model, pi_opt, v_opt, batch: dict, cfg, rng: np.random.Generator, update_policy: bool = True
+) -> dict:
     """`update_epochs` passes of minibatch SGD over `batch` (tensors); returns mean statistics.
 
+    update_policy: False leaves the policy (network and log-std) as it is and fits the value network only
+    (the critic warm-up after an imitation warm start).
     Raises NonFiniteLossError (before stepping) if a loss is not finite.
     """
     n = batch["act"].shape[0]
@@ -62,7 +66,7 @@ def ppo_update(model, pi_opt, v_opt, batch: dict, cfg, rng: np.random.Generator)
                 cfg.clip,
                 cfg.bf16,
             )
-            loss = pg - cfg.ent_coef * ent + v_loss
+            loss = pg - cfg.ent_coef * ent + v_loss if update_policy else v_loss
             if not torch.isfinite(loss):
                 raise NonFiniteLossError(
                     f"non-finite loss (policy {pg.item():.4g}, value {v_loss.item():.4g}, entropy {ent.item():.4g})"
@@ -72,7 +76,8 @@ def ppo_update(model, pi_opt, v_opt, batch: dict, cfg, rng: np.random.Generator)
             loss.backward()
             nn.utils.clip_grad_norm_(model.policy_parameters(), cfg.max_grad_norm)
             nn.utils.clip_grad_norm_(model.value_parameters(), cfg.max_grad_norm)
-            pi_opt.step()
+            if update_policy:
+                pi_opt.step()
             v_opt.step()
             for k, v in zip(stats, (pg.detach(), v_loss.detach(), ent.detach(), kl, clipfrac), strict=True):
                 stats[k].append(v.item())

@@ -282,7 +282,10 @@ class Trainer:
                 batch = self._batch(parts)
                 self.learner.train()
                 try:
-                    stats = ppo_update(self.learner, self.pi_opt, self.v_opt, batch, cfg, self.rng)
+                    frozen = cfg.pretrain is not None and self.epoch < cfg.pretrain.critic_epochs
+                    stats = ppo_update(
+                        self.learner, self.pi_opt, self.v_opt, batch, cfg, self.rng, update_policy=not frozen
+                    )
                 except NonFiniteLossError as e:
                     raise TrainingError(
                         f"{cfg.name}: epoch {self.epoch + 1}: {e}; stopped, {self.run_dir / 'latest.pt'} holds the "
