@@ -374,7 +374,7 @@ def test_goal_features_invert(pose, goal):
 
 
 def test_registry_shapes_dtypes_and_spaces():
-    assert set(ENCODERS) == {"logmap", "gridmap", "sensor", "angular"}
+    assert set(ENCODERS) == {"logmap", "logpolar", "gridmap", "sensor", "angular"}
     scans = random_scans(4)
     for name, enc in ENCODERS.items():
         assert enc.name == name
@@ -388,11 +388,15 @@ def test_registry_shapes_dtypes_and_spaces():
         assert space["goal"].shape == (3,)
     assert ENCODERS["logmap"].frame_shape == (48, 48) and ENCODERS["sensor"].frame_shape == (960,)
     assert ENCODERS["angular"].frame_shape == (48,)
+    # the logpolar ablation is the log map before the warp: warping it gives the log map
+    np.testing.assert_array_equal(
+        rings_to_log_map(ENCODERS["logpolar"].encode(scans)), ENCODERS["logmap"].encode(scans)
+    )
     with pytest.raises(KeyError, match="logmap"):
         get_encoder("nope")
 
 
-@pytest.mark.parametrize("method", ["logmap", "gridmap", "sensor", "angular"])
+@pytest.mark.parametrize("method", ["logmap", "logpolar", "gridmap", "sensor", "angular"])
 def test_observation_builder(method):
     n = 3
     ob = ObservationBuilder(method, n_robots=n)

@@ -25,6 +25,7 @@ import numpy as np
 
 from lognav.deploy.errors import DeployError
 from lognav.deploy.onnx_policy import FORMAT, OnnxPolicy
+from lognav.policy.networks import MAP_METHODS
 
 OPSET = 17
 TOLERANCE = 1e-5
@@ -216,7 +217,7 @@ def random_observations(model, batch: int, rng: np.random.Generator) -> tuple[np
     """Observations spanning what the encoders produce: map values {0, 0.5, 1} for the map methods,
     [0, 1] for the range methods; goals within 8 m in any direction."""
     shape = (batch, model.n_frames, *model.frame_shape)
-    if model.method in ("logmap", "gridmap"):
+    if model.method in MAP_METHODS:
         frames = rng.choice(np.array([0.0, 0.5, 1.0], np.float32), size=shape)
     else:
         frames = rng.random(shape, dtype=np.float32)

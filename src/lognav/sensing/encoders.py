@@ -8,9 +8,9 @@ from dataclasses import dataclass
 import numpy as np
 from gymnasium import spaces
 
-from ._conventions import MAP_SIZE, N_BEAMS, N_SECTORS
+from ._conventions import MAP_SIZE, N_BEAMS, N_RINGS, N_SECTORS
 from .gridmap import grid_map, grid_map_codes
-from .logmap import log_map, log_map_codes
+from .logmap import log_map, log_map_codes, ring_image, ring_image_codes
 from .scan import angular, raw
 from .stack import FrameStack, goal_features
 
@@ -55,6 +55,14 @@ ENCODERS: dict[str, Encoder] = {
         description="logarithmic map (the paper's method)",
         is_map=True,
     ),
+    "logpolar": Encoder(
+        name="logpolar",
+        frame_shape=(N_SECTORS, N_RINGS),
+        encode=ring_image,
+        encode_codes=ring_image_codes,
+        description="ablation (ours): the log map's sector x ring image, before the Cartesian warp",
+        is_map=True,
+    ),
     "gridmap": Encoder(
         name="gridmap",
         frame_shape=(MAP_SIZE, MAP_SIZE),
@@ -73,7 +81,7 @@ ENCODERS: dict[str, Encoder] = {
         description="48 down-sampled ranges, normalised",
     ),
 }
-"""Observation methods by name: ``logmap``, ``gridmap``, ``sensor``, ``angular``."""
+"""Observation methods by name: ``logmap``, ``logpolar`` (our ablation), ``gridmap``, ``sensor``, ``angular``."""
 
 
 def get_encoder(method: str) -> Encoder:

@@ -194,3 +194,18 @@ def log_map_codes(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray
     """`log_map` as uint8 codes (0 free, 1 obstacle, 2 unknown), ``(N, 48, 48)``, for compact buffers."""
     rings = log_polar_ring_codes(downsample(scans), N_RINGS, max_range)
     return _apply_table(rings, np.uint8(CODE_UNKNOWN))
+
+
+def ring_image(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
+    """The log map before the warp (the `logpolar` ablation input): ``(N, 960)`` metres -> ``(N, 48, 48)``
+    float32 in {0.0, 1.0, 0.5}, row = sector (0 = the robot's right), column = ring (0 = nearest).
+
+    Every (sector, ring) cell has its own pixel, where the Cartesian warp shows only some of them (the
+    front half-disc has about 890 pixels for 2,304 cells, docs/decisions.md).
+    """
+    return log_polar_rings(downsample(scans), N_RINGS, max_range)
+
+
+def ring_image_codes(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
+    """`ring_image` as uint8 codes (0 free, 1 obstacle, 2 unknown), ``(N, 48, 48)``."""
+    return log_polar_ring_codes(downsample(scans), N_RINGS, max_range)

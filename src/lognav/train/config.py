@@ -58,7 +58,7 @@ class Pretrain(_Strict):
 
 class TrainConfig(_Strict):
     name: str = Field(description="run name (default: the config file's stem)")
-    method: Literal["logmap", "gridmap", "sensor", "angular"]
+    method: Literal["logmap", "logpolar", "gridmap", "sensor", "angular"]
     scenarios: list[WorldSpec] = Field(
         min_length=1, description="Comb1 = crowd + circle, Comb2 = crowd + narrow"
     )
