@@ -187,13 +187,12 @@ def log_map(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
     ``floor(round(5 (beta + pi/2) / (pi/48)) / 5)``; 0.5 where that sector is outside 0..47 (rear)
     or the ring is 48 (rho >= 23.75 px). Exact table: `pixel_sector_ring`; details: module docstring.
     """
-    return rings_to_log_map(log_polar_rings(downsample(scans), N_RINGS, max_range))
+    return rings_to_log_map(ring_image(scans, max_range))
 
 
 def log_map_codes(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
     """`log_map` as uint8 codes (0 free, 1 obstacle, 2 unknown), ``(N, 48, 48)``, for compact buffers."""
-    rings = log_polar_ring_codes(downsample(scans), N_RINGS, max_range)
-    return _apply_table(rings, np.uint8(CODE_UNKNOWN))
+    return _apply_table(ring_image_codes(scans, max_range), np.uint8(CODE_UNKNOWN))
 
 
 def ring_image(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
