@@ -12,7 +12,7 @@ curriculum:                 # stage 1: near goals; stage 2 (from switch_epoch): 
     - {scenario: crowd_near, worlds: 2}
     - {scenario: narrow_near, worlds: 2}
 respawn: true
-pretrain: {samples: 40000, epochs: 12, critic_epochs: 10}   # ORCA imitation warm start, then 10 critic-only epochs
+pretrain: {samples: 40000, epochs: 12}   # ORCA imitation warm start (lognav.train.imitation)
 seed: 0
 epochs: 150
 steps_per_epoch: 2000

@@ -280,13 +280,11 @@ def test_node_drives_the_simulated_robot_to_its_goal(ros, policy):
     goal; the node (the shipped Comb2 log-map policy, the one the paper deploys, and the scripted reactive
     controller behind the same interface) drives the robot to its goal without a collision."""
     node = ros.lognav("node", "ros-node", "--policy", policy)
-    # 60 s of sim time: the session-5 policy averages 0.22 m/s here (20-21 s through ROS in most runs; one
-    # fresh-clone run was still 2.1 m short at 35 s)
-    sim = ros.lognav("sim", "ros-sim", "--scenario", "real_static", "--lidar", "360", "--max-time", "60")
-    r = _sim_result(ros, sim, 100)
+    sim = ros.lognav("sim", "ros-sim", "--scenario", "real_static", "--lidar", "360", "--max-time", "35")
+    r = _sim_result(ros, sim, 70)
     assert node.poll() is None, ros.logs()
     rob = r["robots"][0]
     assert rob["arrived"] and not rob["collided"], (r, ros.logs())
-    assert rob["goal_distance"] <= 0.3 and r["t"] < 60, r
+    assert rob["goal_distance"] <= 0.3 and r["t"] < 30, r
     assert 0.0 <= rob["v_range"][0] and rob["v_range"][1] <= 0.6 and abs(rob["w_range"][0]) <= 0.9, r
     assert math.isfinite(r["wall_s"])
