@@ -13,6 +13,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from lognav.errors import LognavError
+from lognav.policy.networks import METHODS
 
 
 class ConfigError(LognavError, ValueError):
@@ -58,7 +59,7 @@ class Pretrain(_Strict):
 
 class TrainConfig(_Strict):
     name: str = Field(description="run name (default: the config file's stem)")
-    method: Literal["logmap", "logpolar", "gridmap", "sensor", "angular"]
+    method: Literal[METHODS] = Field(description="observation method (lognav.policy.networks.METHODS)")
     scenarios: list[WorldSpec] = Field(
         min_length=1, description="Comb1 = crowd + circle, Comb2 = crowd + narrow"
     )
