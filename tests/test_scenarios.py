@@ -173,7 +173,44 @@ BAD = {
         "goals: [[3,3]]}\n",
         "field 'random_obstacles[0].size': range",
     ),
+    "aspect above one": (
+        "time_limit: 10\nbounds: [0, 0, 5, 5]\nrandom_obstacles:\n  - {count: 2, size: [0.2, "
+        "0.5], aspect: [0.5, 2.0], region: [0, 0, 5, 5]}\nrobots: {placement: fixed, starts: "
+        "[[1,1,0]], goals: [[3,3]]}\n",
+        "field 'random_obstacles[0].aspect': aspect (short/long side ratio) must lie in (0, 1]",
+    ),
 }
+
+
+def _side_ratios(polygons) -> np.ndarray:
+    """Short/long side ratio of each 4-vertex polygon (the rectangles)."""
+    out = []
+    for v in polygons:
+        if len(v) == 4:
+            a, b = np.linalg.norm(v[1] - v[0]), np.linalg.norm(v[2] - v[1])
+            out.append(min(a, b) / max(a, b))
+    return np.array(out)
+
+
+def test_random_rectangles_honour_the_aspect_range(tmp_path):
+    """Wall pieces: `aspect: [0.08, 0.12]` gives rectangles whose short/long side ratio lies in that range
+    and whose half-diagonal lies in `size`; without it the ratio stays in the default [tan 22.5 deg, 1]."""
+    text = (
+        "time_limit: 10\nbounds: [-6, -6, 6, 6]\nrandom_obstacles:\n  - {count: 6, shapes: {circle: 0, "
+        "rectangle: 1, polygon: 0}, size: [1.0, 1.4], ASPECT region: [-5, -5, 5, 5], clearance: 0.2}\n"
+        "robots: {placement: fixed, starts: [[5.8,5.8,0]], goals: [[5.8,-5.8]]}\n"
+    )
+    p, q = tmp_path / "walls.yaml", tmp_path / "default.yaml"
+    p.write_text(text.replace("ASPECT", "aspect: [0.08, 0.12],"))
+    q.write_text(text.replace("ASPECT", ""))
+    for seed in range(5):
+        polys = World.from_scenario(p, seed=seed).polygons
+        r = _side_ratios(polys)
+        assert len(r) == 6 and np.all((r > 0.08 - 1e-6) & (r < 0.12 + 1e-6)), r
+        half_diag = [np.linalg.norm(v[2] - v[0]) / 2 for v in polys]
+        assert np.all((np.array(half_diag) > 1.0 - 1e-6) & (np.array(half_diag) < 1.4 + 1e-6))
+        r = _side_ratios(World.from_scenario(q, seed=seed).polygons)
+        assert len(r) == 6 and np.all(r > np.tan(np.pi / 8) - 1e-6), r
 
 
 @pytest.mark.parametrize("case", sorted(BAD))

@@ -107,8 +107,22 @@ class RandomObstacles(_Strict):
     wall_clearance: float | None = Field(
         default=None, ge=0, description="obstacle-wall gap (m); default clearance"
     )
+    aspect: Range | None = Field(
+        default=None,
+        description="range of a rectangle's short/long side ratio, in (0, 1]; default (0.41, 1) "
+        "(long thin rectangles - wall pieces - need e.g. (0.05, 0.15))",
+    )
 
     _rect = field_validator("region")(classmethod(lambda cls, v: _check_rect(v)))
+
+    @field_validator("aspect")
+    @classmethod
+    def _aspect(cls, v):
+        if v is not None:
+            _check_range(v)
+            if v[0] <= 0 or v[1] > 1:
+                raise ValueError("aspect (short/long side ratio) must lie in (0, 1]")
+        return v
 
     @field_validator("size")
     @classmethod

@@ -118,8 +118,12 @@ def _sample_obstacles(gen: RandomObstacles, rng, circles, polys, bounding, walls
             if shape == 0:
                 circles.append([cx, cy, r])
             elif shape == 1:
-                # rectangle with half-diagonal r: random aspect, random rotation
-                a = float(rng.uniform(0.25, 0.75)) * np.pi / 2
+                # rectangle with half-diagonal r: random aspect, random rotation; a is the angle of
+                # the diagonal, so the side ratio is tan(a) (default: between tan(22.5 deg) and its inverse)
+                if gen.aspect is None:
+                    a = float(rng.uniform(0.25, 0.75)) * np.pi / 2
+                else:
+                    a = float(np.arctan(rng.uniform(*gen.aspect)))
                 polys.append(
                     rectangle_vertices(
                         (cx, cy), (2 * r * np.cos(a), 2 * r * np.sin(a)), rng.uniform(0, np.pi)
