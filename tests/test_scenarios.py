@@ -9,6 +9,7 @@ from lognav.sim import ROBOT_RADIUS, World
 SHIPPED = available_scenarios()
 EXPECTED = {
     "crowd",
+    "crowd_walls",
     "circle",
     "narrow",
     "env_a_crowd",
@@ -211,6 +212,19 @@ def test_random_rectangles_honour_the_aspect_range(tmp_path):
         assert np.all((np.array(half_diag) > 1.0 - 1e-6) & (np.array(half_diag) < 1.4 + 1e-6))
         r = _side_ratios(World.from_scenario(q, seed=seed).polygons)
         assert len(r) == 6 and np.all(r > np.tan(np.pi / 8) - 1e-6), r
+
+
+def test_crowd_walls_is_the_crowd_plus_three_wall_pieces():
+    """Comb1's crowd (session 6): every episode has the crowd's 16 obstacles and 3 rectangles 1.6-3 m long
+    and at most 0.15 as thick as long, all inside the walled room."""
+    for seed in range(5):
+        w = World.from_scenario("crowd_walls", seed=seed)
+        walls = w.polygons[:3]  # the wall pieces are drawn first
+        assert w.scenario.n_obstacles == 19 and all(len(v) == 4 for v in walls)
+        assert np.all(_side_ratios(walls) <= 0.15 + 1e-6)
+        longest = sorted(max(np.linalg.norm(v[1] - v[0]), np.linalg.norm(v[2] - v[1])) for v in walls)[-3:]
+        assert 1.6 * np.cos(np.arctan(0.15)) - 1e-6 <= longest[0] and longest[-1] <= 3.0 + 1e-6, longest
+        assert all(np.all(np.abs(v) < 4.5) for v in w.polygons)
 
 
 @pytest.mark.parametrize("case", sorted(BAD))
