@@ -1,10 +1,10 @@
-# sensor on Comb1 (crowd + circle).
+# sensor on Comb1 (crowd_walls + circle: the crowd with 3 random wall pieces, session 6).
 # Every method uses the same training choices (the paper's fairness rule); Table I values are the
 # defaults of lognav.train.config.TrainConfig, listed here so the file describes the whole run.
 name: sensor-comb1
 method: sensor
 scenarios:
-  - {scenario: crowd, worlds: 2}
+  - {scenario: crowd_walls, worlds: 2}   # crowd + 3 random wall pieces (session 6)
   - {scenario: circle, worlds: 2}
 respawn: true
 pretrain: {samples: 40000, epochs: 12, critic_epochs: 10}   # ORCA imitation warm start, then 10 critic-only epochs
@@ -32,4 +32,4 @@ threads: 2
 bf16: true
 eval_every: 20
 eval_episodes: 10
-eval_scenarios: [crowd, circle]
+eval_scenarios: [crowd, circle]   # best.pt is chosen on the plain crowd and the circle
