@@ -1,10 +1,10 @@
-# logmap on Comb2 (crowd + narrow, two-stage curriculum).
+# logmap on Comb2 (crowd_walls + narrow, two-stage curriculum; crowd_walls: the crowd with 3 random wall pieces, session 6).
 # Every method uses the same training choices (the paper's fairness rule); Table I values are the
 # defaults of lognav.train.config.TrainConfig, listed here so the file describes the whole run.
 name: logmap-comb2
 method: logmap
 scenarios:
-  - {scenario: crowd, worlds: 2}
+  - {scenario: crowd_walls, worlds: 2}   # crowd + 3 random wall pieces (session 6)
   - {scenario: narrow, worlds: 2}
 curriculum:                 # stage 1: near goals; stage 2 (from switch_epoch): the full scenarios
   switch_epoch: 60
@@ -12,7 +12,7 @@ curriculum:                 # stage 1: near goals; stage 2 (from switch_epoch): 
     - {scenario: crowd_near, worlds: 2}
     - {scenario: narrow_near, worlds: 2}
 respawn: true
-pretrain: {samples: 40000, epochs: 12}   # ORCA imitation warm start (lognav.train.imitation)
+pretrain: {samples: 40000, epochs: 12, critic_epochs: 10}   # ORCA imitation warm start, then 10 critic-only epochs
 seed: 0
 epochs: 150
 steps_per_epoch: 2000

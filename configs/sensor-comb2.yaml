@@ -1,10 +1,10 @@
-# sensor on Comb2 (crowd + narrow, two-stage curriculum).
+# sensor on Comb2 (crowd_walls + narrow, two-stage curriculum; crowd_walls: the crowd with 3 random wall pieces, session 6).
 # Every method uses the same training choices (the paper's fairness rule); Table I values are the
 # defaults of lognav.train.config.TrainConfig, listed here so the file describes the whole run.
 name: sensor-comb2
 method: sensor
 scenarios:
-  - {scenario: crowd, worlds: 2}
+  - {scenario: crowd_walls, worlds: 2}   # crowd + 3 random wall pieces (session 6)
   - {scenario: narrow, worlds: 2}
 curriculum:                 # stage 1: near goals; stage 2 (from switch_epoch): the full scenarios
   switch_epoch: 60
