@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from lognav.scenarios.schema import ScenarioError, available_scenarios, load_scenario
 from lognav.sim import ROBOT_RADIUS, World
@@ -214,9 +216,34 @@ def test_random_rectangles_honour_the_aspect_range(tmp_path):
         assert len(r) == 6 and np.all(r > np.tan(np.pi / 8) - 1e-6), r
 
 
+@settings(derandomize=True, max_examples=40, deadline=None)
+@given(
+    lo=st.floats(0.02, 1.0),
+    width=st.floats(0.0, 1.0),
+    size_lo=st.floats(0.2, 1.2),
+    seed=st.integers(0, 2**31 - 1),
+)
+def test_any_aspect_range_bounds_every_rectangle(tmp_path_factory, lo, width, size_lo, seed):
+    """Property: for any aspect range [lo, hi] in (0, 1] and size range, every random rectangle has its side
+    ratio in [lo, hi] and its half-diagonal in the size range."""
+    hi = min(1.0, lo + width)
+    p = tmp_path_factory.mktemp("aspect") / "a.yaml"
+    p.write_text(
+        "time_limit: 10\nbounds: [-8, -8, 8, 8]\nrandom_obstacles:\n  - {count: 3, shapes: {circle: 0, "
+        f"rectangle: 1, polygon: 0}}, size: [{size_lo}, {size_lo + 0.3}], aspect: [{lo}, {hi}], "
+        "region: [-6, -6, 6, 6], clearance: 0.1}\n"
+        "robots: {placement: fixed, starts: [[7.8,7.8,0]], goals: [[7.8,-7.8]]}\n"
+    )
+    polys = World.from_scenario(p, seed=seed).polygons
+    r = _side_ratios(polys)
+    assert len(r) == 3 and np.all((r >= lo - 1e-6) & (r <= hi + 1e-6)), (r, lo, hi)
+    half_diag = np.array([np.linalg.norm(v[2] - v[0]) / 2 for v in polys])
+    assert np.all((half_diag >= size_lo - 1e-6) & (half_diag <= size_lo + 0.3 + 1e-6)), half_diag
+
+
 def test_crowd_walls_is_the_crowd_plus_three_wall_pieces():
-    """Comb1's crowd (session 6): every episode has the crowd's 16 obstacles and 3 rectangles 1.6-3 m long
-    and at most 0.15 as thick as long, all inside the walled room."""
+    """The training crowd of both combinations (session 6): every episode has the crowd's 16 obstacles and
+    3 rectangles 1.6-3 m long and at most 0.15 as thick as long, all inside the walled room."""
     for seed in range(5):
         w = World.from_scenario("crowd_walls", seed=seed)
         walls = w.polygons[:3]  # the wall pieces are drawn first

@@ -1,7 +1,9 @@
-# Training scenario of Comb1 (paper Fig. 3a, the crowd): robots with random starts and goals among random
-# obstacles. The paper fixes neither the counts nor the area; ours: `crowd` (8 robots, 16 obstacles in a walled
-# 9 m x 9 m room) plus 3 random wall pieces 1.6-3 m long. Session 6: the wall pieces taught the Comb1 log map
-# the corridor (Env. e Ar 0.007-0.10 -> 0.78, docs/decisions.md); no test scenario is used in training.
+# Training scenario of Comb1 and Comb2 (paper Fig. 3a, the crowd): robots with random starts and goals among
+# random obstacles. The paper fixes neither the counts nor the area; ours: `crowd` (8 robots, 16 obstacles in
+# a walled 9 m x 9 m room) plus 3 random wall pieces 1.6-3 m long. Session 6: with the wall pieces the Comb1
+# log map learnt the corridor (Env. e Ar 0.007 -> 0.783) and the Comb2 log map stopped waiting at the narrow
+# channel (Env. a 0.557 -> 0.680), at the cost of more collisions (docs/decisions.md). No test scenario is
+# used in training.
 name: crowd_walls
 description: "training: crowd + 3 random wall pieces 1.6-3 m long (8 robots, 16 obstacles, walled 9 m room)"
 time_limit: 40.0
