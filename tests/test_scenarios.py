@@ -185,33 +185,50 @@ BAD = {
 }
 
 
+def _rectangle_sides(polygons) -> np.ndarray:
+    """`(R, 2)` (short, long) side lengths (m) of the 4-vertex polygons (the rectangles), in order."""
+    sides = [
+        sorted((np.linalg.norm(v[1] - v[0]), np.linalg.norm(v[2] - v[1]))) for v in polygons if len(v) == 4
+    ]
+    return np.array(sides).reshape(-1, 2)
+
+
 def _side_ratios(polygons) -> np.ndarray:
-    """Short/long side ratio of each 4-vertex polygon (the rectangles)."""
-    out = []
-    for v in polygons:
-        if len(v) == 4:
-            a, b = np.linalg.norm(v[1] - v[0]), np.linalg.norm(v[2] - v[1])
-            out.append(min(a, b) / max(a, b))
-    return np.array(out)
+    """Short/long side ratio of each rectangle."""
+    sides = _rectangle_sides(polygons)
+    return sides[:, 0] / sides[:, 1]
+
+
+def _half_diagonals(polygons) -> np.ndarray:
+    """Half-diagonal (m) of each polygon, vertex 0 to vertex 2 (a rectangle's circumradius)."""
+    return np.array([np.linalg.norm(v[2] - v[0]) / 2 for v in polygons])
+
+
+def _rectangles_yaml(count: int, size, aspect, half_width: float, region: float, clearance: float) -> str:
+    """A scenario of `count` random rectangles only (`aspect` None: the default), drawn `clearance` m apart
+    in the square of half-width `region` of a `half_width` room (m)."""
+    a = "" if aspect is None else f"aspect: [{aspect[0]}, {aspect[1]}], "
+    h, r = half_width, region
+    return (
+        f"time_limit: 10\nbounds: [{-h}, {-h}, {h}, {h}]\nrandom_obstacles:\n  - {{count: {count}, shapes: "
+        f"{{circle: 0, rectangle: 1, polygon: 0}}, size: [{size[0]}, {size[1]}], {a}region: [{-r}, {-r}, {r}, "
+        f"{r}], clearance: {clearance}}}\nrobots: {{placement: fixed, starts: "
+        f"[[{h - 0.2},{h - 0.2},0]], goals: [[{h - 0.2},{0.2 - h}]]}}\n"
+    )
 
 
 def test_random_rectangles_honour_the_aspect_range(tmp_path):
     """Wall pieces: `aspect: [0.08, 0.12]` gives rectangles whose short/long side ratio lies in that range
     and whose half-diagonal lies in `size`; without it the ratio stays in the default [tan 22.5 deg, 1]."""
-    text = (
-        "time_limit: 10\nbounds: [-6, -6, 6, 6]\nrandom_obstacles:\n  - {count: 6, shapes: {circle: 0, "
-        "rectangle: 1, polygon: 0}, size: [1.0, 1.4], ASPECT region: [-5, -5, 5, 5], clearance: 0.2}\n"
-        "robots: {placement: fixed, starts: [[5.8,5.8,0]], goals: [[5.8,-5.8]]}\n"
-    )
     p, q = tmp_path / "walls.yaml", tmp_path / "default.yaml"
-    p.write_text(text.replace("ASPECT", "aspect: [0.08, 0.12],"))
-    q.write_text(text.replace("ASPECT", ""))
+    p.write_text(_rectangles_yaml(6, (1.0, 1.4), (0.08, 0.12), 6, 5, 0.2))
+    q.write_text(_rectangles_yaml(6, (1.0, 1.4), None, 6, 5, 0.2))
     for seed in range(5):
         polys = World.from_scenario(p, seed=seed).polygons
         r = _side_ratios(polys)
         assert len(r) == 6 and np.all((r > 0.08 - 1e-6) & (r < 0.12 + 1e-6)), r
-        half_diag = [np.linalg.norm(v[2] - v[0]) / 2 for v in polys]
-        assert np.all((np.array(half_diag) > 1.0 - 1e-6) & (np.array(half_diag) < 1.4 + 1e-6))
+        half_diag = _half_diagonals(polys)
+        assert np.all((half_diag > 1.0 - 1e-6) & (half_diag < 1.4 + 1e-6))
         r = _side_ratios(World.from_scenario(q, seed=seed).polygons)
         assert len(r) == 6 and np.all(r > np.tan(np.pi / 8) - 1e-6), r
 
@@ -228,16 +245,11 @@ def test_any_aspect_range_bounds_every_rectangle(tmp_path_factory, lo, width, si
     ratio in [lo, hi] and its half-diagonal in the size range."""
     hi = min(1.0, lo + width)
     p = tmp_path_factory.mktemp("aspect") / "a.yaml"
-    p.write_text(
-        "time_limit: 10\nbounds: [-8, -8, 8, 8]\nrandom_obstacles:\n  - {count: 3, shapes: {circle: 0, "
-        f"rectangle: 1, polygon: 0}}, size: [{size_lo}, {size_lo + 0.3}], aspect: [{lo}, {hi}], "
-        "region: [-6, -6, 6, 6], clearance: 0.1}\n"
-        "robots: {placement: fixed, starts: [[7.8,7.8,0]], goals: [[7.8,-7.8]]}\n"
-    )
+    p.write_text(_rectangles_yaml(3, (size_lo, size_lo + 0.3), (lo, hi), 8, 6, 0.1))
     polys = World.from_scenario(p, seed=seed).polygons
     r = _side_ratios(polys)
     assert len(r) == 3 and np.all((r >= lo - 1e-6) & (r <= hi + 1e-6)), (r, lo, hi)
-    half_diag = np.array([np.linalg.norm(v[2] - v[0]) / 2 for v in polys])
+    half_diag = _half_diagonals(polys)
     assert np.all((half_diag >= size_lo - 1e-6) & (half_diag <= size_lo + 0.3 + 1e-6)), half_diag
 
 
@@ -249,7 +261,7 @@ def test_crowd_walls_is_the_crowd_plus_three_wall_pieces():
         walls = w.polygons[:3]  # the wall pieces are drawn first
         assert w.scenario.n_obstacles == 19 and all(len(v) == 4 for v in walls)
         assert np.all(_side_ratios(walls) <= 0.15 + 1e-6)
-        longest = sorted(max(np.linalg.norm(v[1] - v[0]), np.linalg.norm(v[2] - v[1])) for v in walls)[-3:]
+        longest = sorted(_rectangle_sides(walls)[:, 1])[-3:]
         assert 1.6 * np.cos(np.arctan(0.15)) - 1e-6 <= longest[0] and longest[-1] <= 3.0 + 1e-6, longest
         assert all(np.all(np.abs(v) < 4.5) for v in w.polygons)
 

@@ -61,7 +61,8 @@ class TrainConfig(_Strict):
     name: str = Field(description="run name (default: the config file's stem)")
     method: Literal[METHODS] = Field(description="observation method (lognav.policy.networks.METHODS)")
     scenarios: list[WorldSpec] = Field(
-        min_length=1, description="Comb1 = crowd + circle, Comb2 = crowd + narrow"
+        min_length=1,
+        description="paper: Comb1 = crowd + circle, Comb2 = crowd + narrow (our configs: crowd_walls for crowd)",
     )
     curriculum: Curriculum | None = None
     pretrain: Pretrain | None = Field(default=None, description="ours: optional ORCA imitation warm start")
