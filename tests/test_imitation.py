@@ -100,3 +100,74 @@ def test_critic_warmup_epochs_leave_the_policy_as_cloned(tmp_path):
 def test_bad_pretrain_field_is_a_clear_config_error():
     with pytest.raises(ConfigError, match="pretrain.expert"):
         validate_config({**TINY, "pretrain": {"expert": "human"}})
+
+
+def test_cloning_weight_falls_linearly_from_the_end_of_the_critic_warmup():
+    cfg = validate_config(
+        {**TINY, "epochs": 12, "pretrain": {**TINY["pretrain"], "critic_epochs": 2, "bc_coef": 0.5}}
+    )
+    w = [cfg.bc_weight(e) for e in range(12)]
+    assert w[:2] == [0.0, 0.0]  # the policy is frozen then
+    assert w[2] == 0.5 and w[7] == pytest.approx(0.25) and w[11] == pytest.approx(0.05)
+    until = validate_config(
+        {**TINY, "epochs": 12, "pretrain": {**TINY["pretrain"], "bc_coef": 1.0, "bc_until": 4}}
+    )
+    assert [until.bc_weight(e) for e in range(6)] == [1.0, 0.75, 0.5, 0.25, 0.0, 0.0]
+    assert validate_config(TINY).bc_weight(0) == 0.0  # off by default
+    with pytest.raises(ConfigError, match="pretrain.bc_coef"):
+        validate_config({**TINY, "pretrain": {"bc_coef": -1}})
+
+
+def test_cloning_term_pulls_the_policy_back_to_the_demonstrations(tmp_path):
+    """The same PPO batch with and without the term: with a large weight the cloning loss falls."""
+    from lognav.train.imitation import cloning_loss, demo_minibatch
+    from lognav.train.ppo import ppo_update
+
+    cfg = validate_config({**TINY, "method": "angular", "steps_per_epoch": 256, "minibatch_size": 64})
+    d = collect_demonstrations("angular", 3, ["cross"], 400, seed=0, progress=False)
+    rng = np.random.default_rng(0)
+    n = 256
+    batch = {
+        "frames": torch.as_tensor(rng.uniform(0, 6, (n, 3, 48)), dtype=torch.float32),
+        "goal": torch.as_tensor(rng.normal(size=(n, 3)), dtype=torch.float32),
+        "act": torch.as_tensor(rng.normal(size=(n, 2)), dtype=torch.float32),
+        "logp": torch.full((n,), -2.0),
+        "adv": torch.as_tensor(rng.normal(size=n), dtype=torch.float32),
+        "ret": torch.zeros(n),
+    }
+    every = demo_minibatch(d, np.arange(d["act"].shape[0]), "cpu")
+    losses = {}
+    for weight in (0.0, 10.0):
+        torch.manual_seed(0)
+        model = make_model(cfg.model_dump())
+        pi_opt = torch.optim.Adam(model.policy_parameters(), lr=1e-3)
+        v_opt = torch.optim.Adam(model.value_parameters(), lr=1e-3)
+        for _ in range(5):
+            stats = ppo_update(
+                model, pi_opt, v_opt, batch, cfg, np.random.default_rng(1), demos=d, bc_weight=weight
+            )
+        with torch.no_grad():
+            losses[weight] = cloning_loss(model, every["frames"], every["goal"], every["act"]).item()
+        assert np.isnan(stats["bc_loss"]) == (weight == 0.0)
+    assert losses[10.0] < 0.5 * losses[0.0]
+
+
+def test_resumed_run_with_the_cloning_term_is_the_uninterrupted_run(tmp_path):
+    """The demonstrations are not in latest.pt: a resumed run collects them again, the same (same seed)."""
+    cfg = {**TINY, "epochs": 2, "pretrain": {**TINY["pretrain"], "bc_coef": 0.5}}
+    whole = Trainer(validate_config(cfg), tmp_path / "whole")
+    whole.train(progress=False)
+    part = Trainer(validate_config(cfg), tmp_path / "part")
+    part.train(epochs=1, progress=False)
+    resumed = Trainer.resume(tmp_path / "part")
+    assert resumed.demos is None
+    resumed.train(progress=False)
+    for a, b in zip(whole.model.state_dict().values(), resumed.model.state_dict().values(), strict=True):
+        assert torch.equal(a, b)
+    rows = list(csv.DictReader(open(tmp_path / "whole" / "log.csv")))
+    assert all(float(r["bc_loss"]) > 0 for r in rows)
+    from lognav.ship import ship
+
+    ship(tmp_path / "whole", tmp_path / "models", export=False)
+    card = (tmp_path / "models" / "logmap-tinybc.md").read_text()
+    assert "cloning term in the PPO loss (`pretrain.bc_coef`): weight 0.5" in card

@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 import torch
+import yaml
 from conftest import TINY_TRAIN as TINY
 
 from lognav.policy import ActorCritic, from_command, load_policy, to_command
@@ -135,6 +136,7 @@ def test_resume_continues_epochs_and_optimizer_state(tmp_path):
     step_before = t.pi_opt.state_dict()["state"][0]["step"].item()
     r = Trainer.resume(tmp_path, epochs=3)
     assert r.epoch == 2 and r.samples == t.samples
+    assert yaml.safe_load((tmp_path / "config.yaml").read_text())["epochs"] == 3  # the run as it goes on
     assert r.pi_opt.state_dict()["state"][0]["step"].item() == step_before
     for a, b in zip(t.model.state_dict().values(), r.model.state_dict().values(), strict=True):
         assert torch.equal(a, b)
@@ -305,3 +307,32 @@ def test_best_checkpoint_ties_go_to_the_later_epoch(tmp_path, monkeypatch):
     Trainer(tiny(epochs=4), tmp_path).train(progress=False)
     best = torch.load(tmp_path / "best.pt", weights_only=True)
     assert best["epoch"] == 3 and best["best_reach"] == 0.7
+
+
+def test_annealed_learning_rates_fall_linearly_and_resume_at_the_same_rate(tmp_path):
+    from lognav.train.trainer import lr_factor
+
+    cfg = tiny(epochs=4, anneal_lr=True)
+    assert [lr_factor(cfg, e) for e in range(4)] == [1.0, 0.75, 0.5, 0.25]
+    assert lr_factor(tiny(epochs=4), 3) == 1.0  # off by default: Table I's constant rates
+    Trainer(cfg, tmp_path).train(epochs=2, progress=False)
+    r = Trainer.resume(tmp_path)
+    r.train(epochs=3, progress=False)
+    assert r.pi_opt.param_groups[0]["lr"] == pytest.approx(cfg.lr_policy * 0.5)
+    assert r.v_opt.param_groups[0]["lr"] == pytest.approx(cfg.lr_value * 0.5)
+
+
+def test_resuming_a_log_with_older_columns_keeps_them(tmp_path):
+    """A run started before a column was added (here bc_loss) goes on writing its own header's columns."""
+    Trainer(tiny(epochs=1), tmp_path).train(progress=False)
+    path = tmp_path / "log.csv"
+    rows = list(csv.DictReader(open(path)))
+    old = [k for k in rows[0] if k != "bc_loss"]
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=old, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    Trainer.resume(tmp_path, epochs=2).train(progress=False)
+    lines = list(csv.reader(open(path)))
+    assert lines[0] == old and all(len(line) == len(old) for line in lines)
+    assert [int(r["epoch"]) for r in csv.DictReader(open(path))] == [1, 2]

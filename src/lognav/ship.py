@@ -205,11 +205,19 @@ def ship(
             f"kept), {pre['passes']} cloning passes, final cloning loss {pre['bc_loss']:.3f}, "
             f"{pre['total_s'] / 60:.1f} min (included in the wall time above)"
         )
-        critic_epochs = (cfg.get("pretrain") or {}).get("critic_epochs", 0)
+        pc = cfg.get("pretrain") or {}
+        critic_epochs = pc.get("critic_epochs", 0)
         if critic_epochs:
             card.append(
                 f"- critic warm-up: PPO epochs 1-{critic_epochs} fit the value network only (policy frozen)"
             )
+        if pc.get("bc_coef"):
+            card.append(
+                f"- cloning term in the PPO loss (`pretrain.bc_coef`): weight {pc['bc_coef']:g} after the critic "
+                f"warm-up, falling linearly to 0 at epoch {pc.get('bc_until') or cfg['epochs']}"
+            )
+    if cfg.get("anneal_lr"):
+        card.append("- learning rates annealed linearly to 1/epochs of their Table I values (`anneal_lr`)")
     notes = run_dir / "NOTES.md"
     if notes.is_file():
         card += ["", "## Notes on this run", "", notes.read_text().strip()]

@@ -55,6 +55,19 @@ class Pretrain(_Strict):
         ge=0,
         description="first PPO epochs that fit the value network only (the clone's own returns), policy frozen",
     )
+    bc_coef: float = Field(
+        default=0.0,
+        ge=0,
+        description="weight of a behaviour-cloning term in the PPO policy loss after the critic warm-up: the actor "
+        "mean's squared error to ORCA's raw action on one demonstration minibatch per PPO minibatch (DAPG, "
+        "Rajeswaran et al. 2018, keeps its demonstrations in the RL loss the same way); 0: off",
+    )
+    bc_until: int | None = Field(
+        default=None,
+        ge=1,
+        description="the cloning term's weight falls linearly from bc_coef after the critic warm-up to 0 at this "
+        "epoch (None: the run's last epoch)",
+    )
 
 
 class TrainConfig(_Strict):
@@ -76,6 +89,11 @@ class TrainConfig(_Strict):
     )
     lr_policy: float = Field(default=3e-4, gt=0, description="Table I")
     lr_value: float = Field(default=1e-3, gt=0, description="Table I")
+    anneal_lr: bool = Field(
+        default=False,
+        description="ours: both learning rates fall linearly, from their value at epoch 1 to 1/epochs of it at the "
+        "last epoch (CleanRL's default); off: constant, as in Table I",
+    )
     gamma: float = Field(default=0.99, gt=0, le=1, description="Table I")
     lam: float = Field(default=0.95, ge=0, le=1, description="GAE lambda, Table I")
     clip: float = Field(default=0.2, gt=0, description="PPO clip ratio, Table I")
@@ -117,6 +135,16 @@ class TrainConfig(_Strict):
         if self.minibatch_size > self.steps_per_epoch:
             raise ValueError(f"minibatch_size {self.minibatch_size} > steps_per_epoch {self.steps_per_epoch}")
         return self
+
+    def bc_weight(self, epoch: int) -> float:
+        """Weight of the cloning term in the update after `epoch` finished epochs (0-based); 0 when off."""
+        pc = self.pretrain
+        if pc is None or pc.bc_coef == 0.0 or epoch < pc.critic_epochs:
+            return 0.0
+        until = pc.bc_until or self.epochs
+        if until <= pc.critic_epochs:
+            return 0.0
+        return pc.bc_coef * max(0.0, 1.0 - (epoch - pc.critic_epochs) / (until - pc.critic_epochs))
 
     @property
     def eval_names(self) -> list[str]:

@@ -133,6 +133,24 @@ def collect_demonstrations(
     return out
 
 
+def demo_minibatch(demos: dict, idx: np.ndarray, device) -> dict[str, torch.Tensor]:
+    """Rows `idx` of `collect_demonstrations` output as float32 tensors on `device`: frames (map codes
+    decoded), goal `(B, 3)`, act `(B, 2)` raw targets, ret `(B,)` scaled returns."""
+    f = demos["frames"][idx]
+    f = from_codes(f) if f.dtype == np.uint8 else f.astype(np.float32)
+    out = {"frames": torch.as_tensor(f)}
+    out.update({k: torch.as_tensor(demos[k][idx]) for k in ("goal", "act", "ret")})
+    return {k: v.to(device) for k, v in out.items()}
+
+
+def cloning_loss(model, frames, goal, target, bf16: bool = False) -> torch.Tensor:
+    """Behaviour-cloning loss: the batch mean of the actor mean's squared error (summed over v, w) to the
+    raw targets `(B, 2)`; the networks run under bfloat16 autocast with `bf16`, the loss in float32."""
+    with torch.autocast(frames.device.type, dtype=torch.bfloat16, enabled=bf16):
+        mean = model.actor(frames, goal)
+    return (mean.float() - target).pow(2).sum(-1).mean()
+
+
 def pretrain(
     model,
     demos: dict,
@@ -152,7 +170,6 @@ def pretrain(
     `{"epoch", "bc_loss", "v_loss", "wall_s"}` per pass. Raises FloatingPointError on a non-finite loss.
     """
     device = next(model.parameters()).device
-    is_map = model.method in MAP_METHODS
     n = int(demos["act"].shape[0])
     pi_opt = torch.optim.Adam(model.actor.parameters(), lr=lr_policy)
     v_opt = torch.optim.Adam(model.critic.parameters(), lr=lr_value)
@@ -165,18 +182,11 @@ def pretrain(
         bc_losses, v_losses = [], []
         perm = rng.permutation(n)
         for s in range(0, n, minibatch_size):
-            mb = perm[s : s + minibatch_size]
-            f = demos["frames"][mb]
-            f = from_codes(f) if is_map else f.astype(np.float32)
-            frames = torch.as_tensor(f).to(device)
-            goal = torch.as_tensor(demos["goal"][mb]).to(device)
-            target = torch.as_tensor(demos["act"][mb]).to(device)
-            ret = torch.as_tensor(demos["ret"][mb]).to(device)
+            mb = demo_minibatch(demos, perm[s : s + minibatch_size], device)
+            bc = cloning_loss(model, mb["frames"], mb["goal"], mb["act"], bf16)
             with torch.autocast(device.type, dtype=torch.bfloat16, enabled=bf16):
-                mean = model.actor(frames, goal)
-                value = model.value(frames, goal)
-            bc = (mean.float() - target).pow(2).sum(-1).mean()
-            v_loss = 0.5 * (value.float() - ret).pow(2).mean()
+                value = model.value(mb["frames"], mb["goal"])
+            v_loss = 0.5 * (value.float() - mb["ret"]).pow(2).mean()
             if not torch.isfinite(bc + v_loss):
                 raise FloatingPointError(
                     f"behaviour cloning: non-finite loss (bc {bc.item():.4g}, value {v_loss.item():.4g})"

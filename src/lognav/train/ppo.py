@@ -7,6 +7,7 @@ import torch
 from torch import nn
 
 from lognav.policy.networks import ActorCritic
+from lognav.train.imitation import cloning_loss, demo_minibatch
 
 
 class NonFiniteLossError(FloatingPointError):
@@ -37,16 +38,28 @@ def ppo_losses(model: ActorCritic, frames, goal, act, old_logp, adv, ret, clip: 
 
 
 def ppo_update(
-    model, pi_opt, v_opt, batch: dict, cfg, rng: np.random.Generator, update_policy: bool = True
+    model,
+    pi_opt,
+    v_opt,
+    batch: dict,
+    cfg,
+    rng: np.random.Generator,
+    update_policy: bool = True,
+    demos: dict | None = None,
+    bc_weight: float = 0.0,
 ) -> dict:
     """`update_epochs` passes of minibatch SGD over `batch` (tensors); returns mean statistics.
 
     update_policy: False leaves the policy (network and log-std) as it is and fits the value network only
     (the critic warm-up after an imitation warm start).
+    demos, bc_weight: with a weight > 0, every minibatch adds `bc_weight` times the cloning loss of
+    `minibatch_size` demonstration rows drawn from `rng` (config `pretrain.bc_coef`).
+    Statistics: means of pi_loss, v_loss, entropy, kl, clipfrac, and bc_loss (NaN without the cloning term).
     Raises NonFiniteLossError (before stepping) if a loss is not finite.
     """
     n = batch["act"].shape[0]
-    stats = {"pi_loss": [], "v_loss": [], "entropy": [], "kl": [], "clipfrac": []}
+    stats = {"pi_loss": [], "v_loss": [], "entropy": [], "kl": [], "clipfrac": [], "bc_loss": []}
+    cloning = update_policy and demos is not None and bc_weight > 0.0
     for _ in range(cfg.update_epochs):
         perm = torch.as_tensor(rng.permutation(n)).to(batch["act"].device)
         kls = []
@@ -67,9 +80,16 @@ def ppo_update(
                 cfg.bf16,
             )
             loss = pg - cfg.ent_coef * ent + v_loss if update_policy else v_loss
+            bc = torch.zeros(())
+            if cloning:
+                idx = rng.integers(demos["act"].shape[0], size=cfg.minibatch_size)
+                demo = demo_minibatch(demos, idx, batch["act"].device)
+                bc = cloning_loss(model, demo["frames"], demo["goal"], demo["act"], cfg.bf16)
+                loss = loss + bc_weight * bc
             if not torch.isfinite(loss):
                 raise NonFiniteLossError(
-                    f"non-finite loss (policy {pg.item():.4g}, value {v_loss.item():.4g}, entropy {ent.item():.4g})"
+                    f"non-finite loss (policy {pg.item():.4g}, value {v_loss.item():.4g}, entropy {ent.item():.4g}, "
+                    f"cloning {bc.item():.4g})"
                 )
             pi_opt.zero_grad(set_to_none=True)
             v_opt.zero_grad(set_to_none=True)
@@ -79,9 +99,11 @@ def ppo_update(
             if update_policy:
                 pi_opt.step()
             v_opt.step()
-            for k, v in zip(stats, (pg.detach(), v_loss.detach(), ent.detach(), kl, clipfrac), strict=True):
+            for k, v in zip(stats, (pg.detach(), v_loss.detach(), ent.detach(), kl, clipfrac), strict=False):
                 stats[k].append(v.item())
+            if cloning:
+                stats["bc_loss"].append(bc.item())
             kls.append(float(kl))
         if cfg.target_kl is not None and np.mean(kls) > cfg.target_kl:
             break
-    return {k: float(np.mean(v)) for k, v in stats.items()}
+    return {k: float(np.mean(v)) if v else float("nan") for k, v in stats.items()}

@@ -49,6 +49,7 @@ LOG_FIELDS = [
     "entropy",
     "kl",
     "clipfrac",
+    "bc_loss",
     "log_std_v",
     "log_std_w",
     "samples_per_s",
@@ -71,6 +72,17 @@ def assign_worlds(cfg: TrainConfig, epoch: int) -> list[list[str]]:
     names = [w.scenario for w in cfg.worlds_for_epoch(epoch) for _ in range(w.worlds)]
     n = max(1, cfg.workers)
     return [names[i::n] or names[:1] for i in range(n)]
+
+
+def lr_factor(cfg: TrainConfig, epoch: int) -> float:
+    """The learning-rate multiplier of the update after `epoch` finished epochs (0-based): 1 unless `anneal_lr`.
+
+    With `anneal_lr` it falls linearly, 1 for the first epoch to 1/cfg.epochs for the last; it depends on the
+    epoch only, so a resumed run gets the same rates as the uninterrupted one.
+    """
+    if not cfg.anneal_lr:
+        return 1.0
+    return max(1.0 - epoch / cfg.epochs, 1.0 / cfg.epochs)
 
 
 def learner_device(name: str) -> torch.device:
@@ -104,12 +116,13 @@ class Trainer:
         self.best_reach = -1.0
         self.last_reach = float("nan")
         self.pretrained: dict | None = None  # statistics of the imitation warm start, once it has run
+        self.demos: dict | None = None  # ORCA's demonstrations, kept for the cloning term (pretrain.bc_coef)
         self._saved_workers: dict | None = None  # {"assignment", "states"} from latest.pt, until restored
         rng_state = None
         if resume:
             rng_state = self._load(self.run_dir / "latest.pt")
-        else:
-            save_config(cfg, self.run_dir / "config.yaml")
+        # written on resume too: with overrides (e.g. more epochs) config.yaml describes the run as it goes on
+        save_config(cfg, self.run_dir / "config.yaml")
         self.rng = np.random.default_rng([cfg.seed, self.epoch])
         if rng_state is not None:
             self.rng.bit_generator.state = rng_state
@@ -157,12 +170,12 @@ class Trainer:
         return rec.get("rng_state")
 
     # -- imitation warm start ----------------------------------------------------------------------
-    def _pretrain(self, progress: bool) -> None:
-        """Clone ORCA on the final-stage training scenarios (config `pretrain`), then save latest.pt."""
-        from lognav.train.imitation import collect_demonstrations, pretrain
+    def _demonstrations(self, progress: bool) -> dict:
+        """ORCA's demonstrations on the final-stage training scenarios (config `pretrain`), seeded by the run's
+        seed (the same data on every call); kept in `self.demos` while the cloning term needs them."""
+        from lognav.train.imitation import collect_demonstrations
 
         cfg, pc = self.cfg, self.cfg.pretrain
-        t0 = time.perf_counter()
         names = list(dict.fromkeys(w.scenario for w in cfg.scenarios))
         demos = collect_demonstrations(
             cfg.method,
@@ -176,6 +189,17 @@ class Trainer:
             seed=cfg.seed,
             progress=progress,
         )
+        if pc.bc_coef > 0.0:
+            self.demos = demos
+        return demos
+
+    def _pretrain(self, progress: bool) -> None:
+        """Clone ORCA on the final-stage training scenarios (config `pretrain`), then save latest.pt."""
+        from lognav.train.imitation import pretrain
+
+        cfg, pc = self.cfg, self.cfg.pretrain
+        t0 = time.perf_counter()
+        demos = self._demonstrations(progress)
         try:
             rows = pretrain(
                 self.learner,
@@ -221,8 +245,12 @@ class Trainer:
     def _log_row(self, row: dict) -> None:
         path = self.run_dir / "log.csv"
         new = not path.exists()
+        fields = LOG_FIELDS
+        if not new:  # a run resumed from an older version keeps its own columns
+            with open(path, newline="") as f:
+                fields = next(csv.reader(f), None) or LOG_FIELDS
         with open(path, "a", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=LOG_FIELDS)
+            w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
             if new:
                 w.writeheader()
             w.writerow({k: row.get(k, "") for k in LOG_FIELDS})
@@ -241,6 +269,8 @@ class Trainer:
         target = cfg.epochs if epochs is None else epochs
         if cfg.pretrain is not None and self.epoch == 0 and self.pretrained is None:
             self._pretrain(progress)
+        if self.demos is None and any(cfg.bc_weight(e) > 0 for e in range(self.epoch, target)):
+            self._demonstrations(progress)  # a resumed run: the same demonstrations again (same seed)
         deadline = None if minutes is None else time.perf_counter() + 60.0 * minutes
         try:
             from torch.utils.tensorboard import SummaryWriter
@@ -281,10 +311,22 @@ class Trainer:
                 t0 = time.perf_counter()
                 batch = self._batch(parts)
                 self.learner.train()
+                factor = lr_factor(cfg, self.epoch)
+                for opt, lr in ((self.pi_opt, cfg.lr_policy), (self.v_opt, cfg.lr_value)):
+                    for group in opt.param_groups:
+                        group["lr"] = lr * factor
                 try:
                     frozen = cfg.pretrain is not None and self.epoch < cfg.pretrain.critic_epochs
                     stats = ppo_update(
-                        self.learner, self.pi_opt, self.v_opt, batch, cfg, self.rng, update_policy=not frozen
+                        self.learner,
+                        self.pi_opt,
+                        self.v_opt,
+                        batch,
+                        cfg,
+                        self.rng,
+                        update_policy=not frozen,
+                        demos=self.demos,
+                        bc_weight=cfg.bc_weight(self.epoch),
                     )
                 except NonFiniteLossError as e:
                     raise TrainingError(
