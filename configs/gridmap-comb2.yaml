@@ -14,7 +14,7 @@ curriculum:                 # stage 1: near goals; stage 2 (from switch_epoch): 
 respawn: true
 pretrain: {samples: 40000, epochs: 12, critic_epochs: 10}   # ORCA imitation warm start, then 10 critic-only epochs
 seed: 0
-epochs: 150
+epochs: 250   # session 7: 150 -> 250 (benchmarks/results/session7-trials/)
 steps_per_epoch: 2000
 lr_policy: 0.0003
 lr_value: 0.001
