@@ -99,10 +99,11 @@ def ppo_update(
             if update_policy:
                 pi_opt.step()
             v_opt.step()
-            for k, v in zip(stats, (pg.detach(), v_loss.detach(), ent.detach(), kl, clipfrac), strict=False):
-                stats[k].append(v.item())
+            measured = {"pi_loss": pg, "v_loss": v_loss, "entropy": ent, "kl": kl, "clipfrac": clipfrac}
             if cloning:
-                stats["bc_loss"].append(bc.item())
+                measured["bc_loss"] = bc
+            for k, v in measured.items():
+                stats[k].append(v.item())
             kls.append(float(kl))
         if cfg.target_kl is not None and np.mean(kls) > cfg.target_kl:
             break
