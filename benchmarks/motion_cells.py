@@ -1,10 +1,11 @@
 """How many cells of each encoding change when a robot-sized disc ahead moves towards the lidar.
 
 A disc of radius 0.17 m (a robot) sits `distance` m ahead and 0.3 m to the left of the lidar; it moves
-0.06 m (one 0.1 s step at 0.6 m/s) or 0.18 m (three steps) closer. The scan is traced analytically (960
-beams over the front 180 degrees, 6 m range) and encoded as the log map, the log-polar ring image before the
-warp, and the grid map; the script prints how many of each 48 x 48 image's cells differ. It measures how
-visible another robot's motion is between stacked frames (docs/decisions.md, session 7).
+0.06 m (one 0.1 s step at 0.6 m/s) or 0.18 m (three steps) closer. The scan is cast by the simulator's
+lidar (`cast_scans`: 960 beams over the front 180 degrees, 6 m range) and encoded as the log map, the
+log-polar ring image before the warp, and the grid map; the script prints how many of each 48 x 48 image's
+cells differ. It measures how visible another robot's motion is between stacked frames (docs/decisions.md,
+session 7).
 
 Usage: python benchmarks/motion_cells.py
 """
@@ -15,22 +16,15 @@ import numpy as np
 
 from lognav.sensing.gridmap import grid_map
 from lognav.sensing.logmap import log_map, ring_image
-
-N_BEAMS = 960
-MAX_RANGE = 6.0
-ANGLES = -np.pi / 2 + (np.arange(N_BEAMS) + 0.5) * np.pi / N_BEAMS
+from lognav.sim.lidar import cast_scans
 
 
 def disc_scan(distance: float, radius: float = 0.17, lateral: float = 0.3) -> np.ndarray:
-    """`(1, 960)` float32 ranges (m) of a scan that sees one disc centred at (distance, lateral) m."""
-    centre = np.array([distance, lateral])
-    b = np.cos(ANGLES) * centre[0] + np.sin(ANGLES) * centre[1]
-    disc = b * b - (centre @ centre - radius * radius)
-    ranges = np.full(N_BEAMS, MAX_RANGE)
-    hit = disc >= 0
-    t = b[hit] - np.sqrt(disc[hit])
-    ranges[hit] = np.where(t > 0, np.minimum(t, MAX_RANGE), MAX_RANGE)
-    return ranges[None].astype(np.float32)
+    """`(1, 960)` float32 ranges (m) of the simulator's lidar at the origin, heading +x, seeing one disc
+    centred at (distance, lateral) m."""
+    no_circles, no_segments = np.zeros((0, 3)), np.zeros((0, 4))
+    disc = np.array([[distance, lateral, radius]])
+    return cast_scans(np.zeros((1, 3)), no_circles, no_segments, disc, skip_disc=np.array([-1]))
 
 
 def changed_cells(distance: float, shift: float) -> dict[str, int]:
