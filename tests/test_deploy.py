@@ -306,6 +306,30 @@ def test_controller_history_and_goal_stop(logmap_export):
     assert (ctl.last_frames[0] == ctl.last_frames[2]).all()  # reset refilled the history
 
 
+def test_frame_stride_travels_from_checkpoint_to_onnx_and_controller(tmp_path):
+    from lognav.policy.checkpoint import build_model
+
+    model = _model("logmap")
+    model.frame_stride = 2
+    rec = model_record(model)
+    assert build_model(rec).frame_stride == 2
+    old = {k: v for k, v in rec.items() if k != "frame_stride"}  # a checkpoint from before session 8
+    assert build_model(old).frame_stride == 1
+    export_onnx(atomic_torch_save(rec, tmp_path / "s2.pt"), tmp_path / "s2.onnx")
+    assert load_onnx_policy(tmp_path / "s2.onnx").metadata["frame_stride"] == 2
+    ctl = Controller(tmp_path / "s2.onnx")
+    assert ctl.frame_stride == 2
+    scans = [np.full(960, np.inf), np.full(960, np.inf), np.full(960, np.inf)]
+    scans[1][400:560], scans[2][400:560] = 1.0, 2.0
+    for s in scans:
+        ctl.act(s, -math.pi / 2, STEP, 6.0, (3.0, 0.0))
+    f = ctl.last_frames  # steps 0, 1, 2 with stride 2: the stack shows steps 0, 0, 2
+    assert (f[0] == f[1]).all() and not (f[1] == f[2]).all()
+    enc = ENCODERS["logmap"].encode
+    np.testing.assert_array_equal(f[2], enc(scans[2][None])[0])
+    np.testing.assert_array_equal(f[1], enc(scans[0][None])[0])
+
+
 def test_deploy_does_not_import_torch(logmap_export):
     _, _, path, _ = logmap_export
     code = (

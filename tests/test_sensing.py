@@ -348,6 +348,41 @@ def test_frame_stack_shift_and_reset():
     np.testing.assert_array_equal(FrameStack(3).push(f0), np.repeat(f0[:, None], 3, axis=1))
 
 
+@settings(max_examples=60, deadline=None)
+@given(
+    k=st.integers(1, 4),
+    stride=st.integers(1, 4),
+    steps=st.integers(0, 14),
+    restart=st.integers(0, 14),
+)
+def test_frame_stack_stride_takes_every_stride_th_frame_since_the_episode_start(k, stride, steps, restart):
+    """Frame j of the stack at step t is the frame of step max(t - (k - 1 - j) * stride, episode start)."""
+    fs = FrameStack(k, stride=stride)
+    start = 0
+    out = fs.reset(np.zeros((1, 2), np.float32))
+    for t in range(1, steps + 1):
+        reset = t == restart
+        start = t if reset else start
+        out = fs.push(np.full((1, 2), t, np.float32), reset_mask=np.array([reset]))
+    expected = [max(steps - (k - 1 - j) * stride, start) for j in range(k)]
+    assert out.shape == (1, k, 2)
+    np.testing.assert_array_equal(out[0, :, 0], expected)
+    assert fs.frames.shape == (1, (k - 1) * stride + 1, 2)
+
+
+def test_observation_builder_passes_the_stride_and_rejects_a_bad_one():
+    b = ObservationBuilder("angular", 1, 3, frame_stride=2)
+    scans = np.full((1, 960), 6.0)
+    poses, goals = np.zeros((1, 3)), np.ones((1, 2))
+    b.reset(scans, poses, goals)
+    for r in (5.0, 4.0, 3.0, 2.0):
+        obs = b(np.full((1, 960), r), poses, goals)
+    # steps 0..4 had ranges 6, 5, 4, 3, 2: stride 2 shows steps 0, 2, 4
+    np.testing.assert_allclose(obs["frames"][0, :, 0] * 6.0, [6.0, 4.0, 2.0], rtol=1e-5)
+    with pytest.raises(ValueError, match="stride"):
+        FrameStack(3, stride=0)
+
+
 def test_goal_features_known_cases():
     poses = np.array([[0.0, 0.0, 0.0], [1.0, 1.0, np.pi / 2], [2.0, 0.0, np.pi], [0.0, 0.0, -np.pi / 2]])
     goals = np.array([[2.0, 0.0], [1.0, 3.0], [0.0, 0.0], [1.0, 0.0]])

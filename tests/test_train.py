@@ -116,6 +116,30 @@ def test_two_epoch_run_writes_all_files(tmp_path, method):
     assert pol.method == method and pol.n_frames == 3
 
 
+def test_frame_stride_reaches_the_workers_the_demonstrations_and_the_checkpoint(tmp_path, monkeypatch):
+    import lognav.train.imitation as imitation
+
+    strides = []
+
+    class Recording(imitation.ObservationBuilder):
+        def __init__(self, *args):
+            super().__init__(*args)
+            strides.append(self.stack.stride)
+
+    monkeypatch.setattr(imitation, "ObservationBuilder", Recording)
+    cfg = tiny(epochs=1, frame_stride=2, pretrain={"samples": 64, "epochs": 1})
+    Trainer(cfg, tmp_path).train(progress=False)
+    assert strides and set(strides) == {2}  # ORCA's demonstrations are stacked as training stacks
+    pol = load_policy(tmp_path / "best.pt")
+    assert pol.frame_stride == 2 and pol.n_frames == 3
+    assert yaml.safe_load((tmp_path / "config.yaml").read_text())["frame_stride"] == 2
+    from lognav.train.rollout import RolloutWorker
+
+    w = RolloutWorker(cfg.model_dump(), 0, ["cross"], seed=0)
+    assert w.builders[0].stack.stride == 2 and w.builders[0].stack.length == 5
+    assert tiny().frame_stride == 1  # off by default: the paper's consecutive frames
+
+
 @pytest.mark.parametrize("bf16", [False, True])
 def test_same_seed_gives_the_same_run_bit_for_bit(tmp_path, bf16):
     """What `lognav train` on a fresh clone relies on to retrain the shipped model (seed in the config)."""

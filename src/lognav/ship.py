@@ -38,6 +38,11 @@ class ShipError(LognavError, ValueError):
     """A run directory that cannot be shipped; the message names the path and what is missing."""
 
 
+def stride_note(stride: int) -> str:
+    """The card's words for the frame stride (nothing for the paper's consecutive frames)."""
+    return "" if int(stride) == 1 else f" ({int(stride)} steps = {0.1 * int(stride):.1f} s apart)"
+
+
 def hardware() -> dict:
     """The machine this runs on: CPU model, logical cores, Python and torch versions."""
     import torch
@@ -143,7 +148,11 @@ def ship(
     models_dir.mkdir(parents=True, exist_ok=True)
 
     rec = policy_record(
-        {k: best[k] for k in ("format", "method", "frame_shape", "n_frames", "channels", "model")}
+        {
+            k: best[k]
+            for k in ("format", "method", "frame_shape", "n_frames", "frame_stride", "channels", "model")
+            if k in best  # frame_stride: only in checkpoints from session 8 on (older ones: stride 1)
+        }
     )
     rec.update({k: best.get(k) for k in SHIP_KEYS})
     rec["shipped"] = {
@@ -172,7 +181,8 @@ def ship(
         f"# {name}: {METHOD_LABELS[method]} policy trained on {combo.capitalize()}",
         "",
         f"- files: {', '.join(f'`{k}` ({v / 1e6:.2f} MB)' for k, v in sizes.items())}, `{name}.md`",
-        f"- method `{method}`, frames {best['n_frames']} x {tuple(best['frame_shape'])}, CNN channels "
+        f"- method `{method}`, frames {best['n_frames']} x {tuple(best['frame_shape'])}"
+        f"{stride_note(best.get('frame_stride', 1))}, CNN channels "
         f"{tuple(best['channels'])}",
         f"- seed {cfg.get('seed')}; trained {latest['epoch']} epochs = {latest['samples']:,} samples in "
         f"{latest['wall_time'] / 60:.1f} min of training wall time (test episodes included)",

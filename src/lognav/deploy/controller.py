@@ -9,8 +9,9 @@
 
 `act` resamples the scan to the policy's 180 degrees / 960 beams / 6 m (`lognav.deploy.scan`: any field
 of view, beam count and sweep direction; inf / NaN / 0 readings), encodes it with the policy's method,
-pushes it on the frame history (``n_frames``, 3; after `reset` the first frame fills the history, as at
-an episode start in training), and returns the command within [0, v_max] x [-w_max, w_max]. Within
+pushes it on the frame history (``n_frames``, 3, ``frame_stride`` calls apart, so `act` must be called once
+per control period ``dt``; after `reset` the first frame fills the history, as at an episode start in
+training), and returns the command within [0, v_max] x [-w_max, w_max]. Within
 ``goal_tolerance`` (0.3 m, the training value, from the policy's metadata) of the goal it returns
 (0, 0) - the robot has arrived - and keeps returning (0, 0) until `reset` (latched: a robot that
 drifts 1 cm out of the circle does not start again).
@@ -120,7 +121,8 @@ class Controller(ScanController):
         self.method = pol.method
         self.n_frames = pol.n_frames
         self.v_max, self.w_max, self.dt = pol.v_max, pol.w_max, pol.dt
-        self._stack = FrameStack(pol.n_frames)
+        self.frame_stride = pol.frame_stride
+        self._stack = FrameStack(pol.n_frames, stride=pol.frame_stride)
         self._fresh = True
         self._goal = np.zeros((1, 3), np.float32)
         self.last_frames: np.ndarray | None = None

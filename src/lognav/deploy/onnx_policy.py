@@ -27,6 +27,7 @@ METADATA_KEYS = (
     "method",  # observation method: logmap, gridmap, sensor, angular
     "frame_shape",  # JSON list, one frame's shape, e.g. [48, 48]
     "n_frames",  # frames stacked (3), oldest first
+    "frame_stride",  # control steps between stacked frames (1: consecutive; absent before session 8)
     "channels",  # JSON list, conv widths of the map networks
     "encoder",  # JSON: lidar convention and encoder parameters (beams, bearings, max range, rings...)
     "action",  # JSON: v_max, w_max, the mapping, the output names
@@ -94,6 +95,7 @@ class OnnxPolicy:
         self.method: str = m["method"]
         self.frame_shape: tuple[int, ...] = tuple(m["frame_shape"])
         self.n_frames: int = int(m["n_frames"])
+        self.frame_stride: int = int(m.get("frame_stride", 1))  # exports before session 8: consecutive
         self.v_max = float(m["action"]["v_max"])
         self.w_max = float(m["action"]["w_max"])
         self.dt = float(m.get("dt", 0.1))
@@ -173,6 +175,8 @@ def _parse_metadata(meta: dict[str, str]) -> dict:
     out["method"] = str(out["method"])
     out["frame_shape"] = [int(x) for x in out["frame_shape"]]
     out["n_frames"] = int(out["n_frames"])
+    if int(out.get("frame_stride", 1)) < 1:
+        raise ValueError(f"frame_stride must be >= 1, got {out['frame_stride']}")
     for k in ("v_max", "w_max"):
         if not math.isfinite(float(out["action"][k])):
             raise ValueError(f"action.{k} is not finite")

@@ -17,7 +17,8 @@ more than ``~scan_timeout`` s ago (or none has), when odometry is missing or old
 odom), and once the goal is reached (within ``~goal_tolerance``; latched until a new goal). Whenever it
 starts driving again the frame history restarts from the current scan (as at an episode start). The
 node computes one command per tick from the newest scan: run it at the policy's control rate (10 Hz =
-1 / dt of training, the default) whatever the lidar's rate. Freshness is judged by arrival time
+1 / dt of training, the default) whatever the lidar's rate; the frame history counts ticks, so a policy
+with ``frame_stride`` s stacks frames s ticks apart, as in training. Freshness is judged by arrival time
 (``rospy.get_time()``), not the header stamp, so a lidar host with a skewed clock does not stop the robot.
 
 Parameters (private ROS params; a command-line flag, when given, wins and is written back):

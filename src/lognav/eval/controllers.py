@@ -64,7 +64,12 @@ class LearnedController:
 
         b = self._builder
         if b is None or b.n_robots != world.n:
-            self._builder = ObservationBuilder(self.policy.method, world.n, int(self.policy.n_frames))
+            self._builder = ObservationBuilder(
+                self.policy.method,
+                world.n,
+                int(self.policy.n_frames),
+                int(getattr(self.policy, "frame_stride", 1)),
+            )
         self._fresh = True
 
     def act(self, world) -> np.ndarray:

@@ -43,6 +43,7 @@ def model_record(model: ActorCritic) -> dict:
         "method": model.method,
         "frame_shape": list(model.frame_shape),
         "n_frames": model.n_frames,
+        "frame_stride": model.frame_stride,
         "channels": list(model.channels),
         "model": model.state_dict(),
     }
@@ -51,7 +52,11 @@ def model_record(model: ActorCritic) -> dict:
 def build_model(record: dict) -> ActorCritic:
     """The network of a checkpoint record; `parts: "actor"` (a shipped model) gives one without a critic."""
     model = ActorCritic(
-        record["method"], tuple(record["frame_shape"]), record["n_frames"], tuple(record["channels"])
+        record["method"],
+        tuple(record["frame_shape"]),
+        record["n_frames"],
+        tuple(record["channels"]),
+        frame_stride=int(record.get("frame_stride", 1)),  # checkpoints before session 8 have none: 1
     )
     if record.get("parts") == "actor":
         model.drop_critic()
@@ -93,13 +98,14 @@ class Policy:
     """A trained policy for inference: `act(obs) -> (N, 2)` float32 (v, w) commands within the limits.
 
     obs: `{"frames": (N, n_frames, *frame_shape) float32, "goal": (N, 3) float32}` as built by
-    `lognav.sensing.ObservationBuilder(policy.method, N, policy.n_frames)`.
+    `lognav.sensing.ObservationBuilder(policy.method, N, policy.n_frames, policy.frame_stride)`.
     """
 
     def __init__(self, model: ActorCritic, source: str = ""):
         self.model = model.eval()
         self.method = model.method
         self.n_frames = model.n_frames
+        self.frame_stride = model.frame_stride
         self.frame_shape = model.frame_shape
         self.source = source
 

@@ -87,11 +87,20 @@ class ActorCritic(nn.Module):
     stores, so the ratio is exact whatever the mapping does.
     """
 
-    def __init__(self, method: str, frame_shape, n_frames: int = 3, channels=(16, 32, 64), log_std_init=-0.5):
+    def __init__(
+        self,
+        method: str,
+        frame_shape,
+        n_frames: int = 3,
+        channels=(16, 32, 64),
+        log_std_init=-0.5,
+        frame_stride: int = 1,
+    ):
         super().__init__()
         self.method = method
         self.frame_shape = tuple(frame_shape)
         self.n_frames = n_frames
+        self.frame_stride = int(frame_stride)  # steps between the stacked frames (not a weight)
         self.channels = tuple(channels)
         self.actor = make_net(method, 2, self.frame_shape, n_frames, channels)
         self.critic = make_net(method, 1, self.frame_shape, n_frames, channels)

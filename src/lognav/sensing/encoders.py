@@ -100,14 +100,16 @@ class ObservationBuilder:
     ``reset_mask``, e.g. respawned ones, start a fresh stack). Both return
     ``{"frames": (N, n_frames, *frame_shape) float32 (oldest first), "goal": (N, 3) float32}``.
     scans ``(N, 960)`` m, poses ``(N, 3)`` (x, y, theta), goals ``(N, 2)``, world frame.
+    ``frame_stride``: steps between stacked frames (1: consecutive steps, the paper's stack).
     """
 
-    def __init__(self, method: str, n_robots: int, n_frames: int = N_FRAMES):
+    def __init__(self, method: str, n_robots: int, n_frames: int = N_FRAMES, frame_stride: int = 1):
         self.encoder = get_encoder(method)
         self.method = method
         self.n_robots = int(n_robots)
         self.n_frames = int(n_frames)
-        self.stack = FrameStack(self.n_frames)
+        self.frame_stride = int(frame_stride)
+        self.stack = FrameStack(self.n_frames, stride=self.frame_stride)
 
     @property
     def observation_space(self) -> spaces.Dict:

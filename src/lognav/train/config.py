@@ -113,6 +113,9 @@ class TrainConfig(_Strict):
         default=[16, 32, 64], min_length=3, max_length=3, description="map conv widths"
     )
     n_frames: int = Field(default=3, ge=1, description="paper: 3")
+    frame_stride: int = Field(
+        default=1, ge=1, description="ours: steps between stacked frames (1: consecutive, the paper's)"
+    )
     workers: int = Field(default=2, ge=0, description="rollout processes (0: collect in the learner process)")
     backend: Literal["local", "ray"] = "local"
     address: str | None = Field(

@@ -26,7 +26,14 @@ from lognav.train.gae import compute_gae
 
 def make_model(cfg: dict) -> ActorCritic:
     enc = ENCODERS[cfg["method"]]
-    return ActorCritic(cfg["method"], enc.frame_shape, cfg["n_frames"], cfg["channels"], cfg["log_std_init"])
+    return ActorCritic(
+        cfg["method"],
+        enc.frame_shape,
+        cfg["n_frames"],
+        cfg["channels"],
+        cfg["log_std_init"],
+        frame_stride=cfg.get("frame_stride", 1),
+    )
 
 
 class RolloutWorker:
@@ -49,7 +56,9 @@ class RolloutWorker:
         self.worlds, self.builders, self.obs = [], [], []
         for name in self.scenarios:
             w = World.from_scenario(name, seed=int(self.rng.integers(2**31)), respawn=self.cfg["respawn"])
-            b = ObservationBuilder(self.cfg["method"], w.n, self.cfg["n_frames"])
+            b = ObservationBuilder(
+                self.cfg["method"], w.n, self.cfg["n_frames"], self.cfg.get("frame_stride", 1)
+            )
             self.worlds.append(w)
             self.builders.append(b)
             self.obs.append(b.reset(w.scans, w.poses, w.goals))

@@ -188,6 +188,7 @@ class Trainer:
             reward_scale=cfg.reward_scale,
             seed=cfg.seed,
             progress=progress,
+            frame_stride=cfg.frame_stride,
         )
         if pc.bc_coef > 0.0:
             self.demos = demos
