@@ -72,3 +72,10 @@ def test_ship_names_a_directory_that_is_not_a_run(tmp_path, capsys):
         ship(tmp_path, tmp_path / "models")
     assert main(["ship", str(tmp_path), "--models", str(tmp_path / "m")]) == 2
     assert "no best.pt" in capsys.readouterr().err
+
+
+def test_card_names_a_frame_stride_only_when_it_is_not_the_papers():
+    from lognav.ship import stride_note
+
+    assert stride_note(1) == ""
+    assert stride_note(3) == " (3 steps = 0.3 s apart)"

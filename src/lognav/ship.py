@@ -30,6 +30,7 @@ from lognav.eval.paper import ENVS, METHOD_LABELS
 from lognav.eval.report import markdown
 from lognav.eval.reproduce import TABLE_HEADERS, table_cells
 from lognav.policy.checkpoint import atomic_torch_save, policy_record, read_checkpoint
+from lognav.sim.constants import DT
 
 SHIP_KEYS = ("config", "epoch", "samples", "wall_time", "best_reach", "last_reach")
 
@@ -40,7 +41,7 @@ class ShipError(LognavError, ValueError):
 
 def stride_note(stride: int) -> str:
     """The card's words for the frame stride (nothing for the paper's consecutive frames)."""
-    return "" if int(stride) == 1 else f" ({int(stride)} steps = {0.1 * int(stride):.1f} s apart)"
+    return "" if int(stride) == 1 else f" ({int(stride)} steps = {DT * int(stride):.1f} s apart)"
 
 
 def hardware() -> dict:
