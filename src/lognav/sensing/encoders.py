@@ -108,8 +108,12 @@ class ObservationBuilder:
         self.method = method
         self.n_robots = int(n_robots)
         self.n_frames = int(n_frames)
-        self.frame_stride = int(frame_stride)
-        self.stack = FrameStack(self.n_frames, stride=self.frame_stride)
+        self.stack = FrameStack(self.n_frames, stride=int(frame_stride))
+
+    @property
+    def frame_stride(self) -> int:
+        """Steps between the stacked frames (the stack's stride)."""
+        return self.stack.stride
 
     @property
     def observation_space(self) -> spaces.Dict:
