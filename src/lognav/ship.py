@@ -149,11 +149,8 @@ def ship(
     models_dir.mkdir(parents=True, exist_ok=True)
 
     rec = policy_record(
-        {
-            k: best[k]
-            for k in ("format", "method", "frame_shape", "n_frames", "frame_stride", "channels", "model")
-            if k in best  # frame_stride: only in checkpoints from session 8 on (older ones: stride 1)
-        }
+        {k: best[k] for k in ("format", "method", "frame_shape", "n_frames", "channels", "model")}
+        | {"frame_stride": best.get("frame_stride", 1)}  # checkpoints before session 8 have none: stride 1
     )
     rec.update({k: best.get(k) for k in SHIP_KEYS})
     rec["shipped"] = {

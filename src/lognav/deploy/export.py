@@ -118,7 +118,7 @@ def _metadata(model, source: str, extra: dict | None) -> dict[str, str]:
         "method": model.method,
         "frame_shape": json.dumps([int(s) for s in model.frame_shape]),
         "n_frames": str(int(model.n_frames)),
-        "frame_stride": str(int(getattr(model, "frame_stride", 1))),
+        "frame_stride": str(int(model.frame_stride)),
         "channels": json.dumps([int(c) for c in model.channels]),
         "encoder": json.dumps(encoder),
         "action": json.dumps(action),

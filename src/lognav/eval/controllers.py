@@ -68,7 +68,7 @@ class LearnedController:
                 self.policy.method,
                 world.n,
                 int(self.policy.n_frames),
-                int(getattr(self.policy, "frame_stride", 1)),
+                int(self.policy.frame_stride),
             )
         self._fresh = True
 

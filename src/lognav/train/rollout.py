@@ -32,7 +32,7 @@ def make_model(cfg: dict) -> ActorCritic:
         cfg["n_frames"],
         cfg["channels"],
         cfg["log_std_init"],
-        frame_stride=cfg.get("frame_stride", 1),
+        frame_stride=cfg["frame_stride"],
     )
 
 
@@ -56,9 +56,7 @@ class RolloutWorker:
         self.worlds, self.builders, self.obs = [], [], []
         for name in self.scenarios:
             w = World.from_scenario(name, seed=int(self.rng.integers(2**31)), respawn=self.cfg["respawn"])
-            b = ObservationBuilder(
-                self.cfg["method"], w.n, self.cfg["n_frames"], self.cfg.get("frame_stride", 1)
-            )
+            b = ObservationBuilder(self.cfg["method"], w.n, self.cfg["n_frames"], self.cfg["frame_stride"])
             self.worlds.append(w)
             self.builders.append(b)
             self.obs.append(b.reset(w.scans, w.poses, w.goals))
