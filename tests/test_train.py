@@ -331,6 +331,47 @@ def test_best_checkpoint_ties_go_to_the_later_epoch(tmp_path, monkeypatch):
     Trainer(tiny(epochs=4), tmp_path).train(progress=False)
     best = torch.load(tmp_path / "best.pt", weights_only=True)
     assert best["epoch"] == 3 and best["best_reach"] == 0.7
+    # every tested epoch also keeps its policy (actor only) with the reach it was tested at
+    tested = sorted((tmp_path / "tested").glob("*.pt"))
+    assert [p.name for p in tested] == [f"epoch_{e:04d}.pt" for e in (1, 2, 3, 4)]
+    recs = [torch.load(p, weights_only=True) for p in tested]
+    assert [r["last_reach"] for r in recs] == [0.5, 0.7, 0.7, 0.6]
+    assert all(r["parts"] == "actor" and "optimizers" not in r for r in recs)
+    for k, v in recs[2]["model"].items():  # epoch 3 is best.pt's policy
+        torch.testing.assert_close(v, best["model"][k])
+    assert load_policy(tested[-1]).method == "logmap"
+
+
+def test_averaged_checkpoint_is_the_mean_of_the_weights_and_refuses_other_networks(tmp_path, capsys):
+    from lognav.cli import main
+    from lognav.policy.checkpoint import CheckpointError, atomic_torch_save, average_checkpoints, model_record
+
+    paths = []
+    for seed in range(3):
+        torch.manual_seed(seed)
+        paths.append(
+            atomic_torch_save(model_record(ActorCritic("sensor", (960,), 3)), tmp_path / f"{seed}.pt")
+        )
+    recs = [torch.load(p, weights_only=True)["model"] for p in paths]
+    avg = average_checkpoints(paths)
+    assert avg["parts"] == "actor" and [a["path"] for a in avg["averaged_from"]] == [str(p) for p in paths]
+    assert not any(k.startswith("critic.") for k in avg["model"])
+    for k, v in avg["model"].items():
+        torch.testing.assert_close(v, (recs[0][k] + recs[1][k] + recs[2][k]) / 3)
+    assert main(["average", *map(str, paths), "--out", str(tmp_path / "avg.pt")]) == 0
+    assert "the mean of 3 sensor policies" in capsys.readouterr().out
+    f, g = torch.rand(4, 3, 960), torch.randn(4, 3)
+    out = load_policy(tmp_path / "avg.pt").model.dist(f, g).mean
+    ref = ActorCritic("sensor", (960,), 3)
+    ref.load_state_dict({**ref.state_dict(), **avg["model"]})
+    torch.testing.assert_close(out, ref.dist(f, g).mean)
+    other = atomic_torch_save(model_record(ActorCritic("sensor", (960,), 4)), tmp_path / "other.pt")
+    with pytest.raises(CheckpointError, match="n_frames 4 differs"):
+        average_checkpoints([paths[0], other])
+    assert (
+        main(["average", str(paths[0]), str(tmp_path / "missing.pt"), "--out", str(tmp_path / "x.pt")]) == 2
+    )
+    assert "checkpoint not found" in capsys.readouterr().err
 
 
 def test_annealed_learning_rates_fall_linearly_and_resume_at_the_same_rate(tmp_path):

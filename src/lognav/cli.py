@@ -1,5 +1,5 @@
-"""The `lognav` command: scenarios, demo, train, ship, eval, reproduce, render, export, ros-node, ros-sim,
-bench."""
+"""The `lognav` command: scenarios, demo, train, ship, average, eval, reproduce, render, export, ros-node,
+ros-sim, bench."""
 
 from __future__ import annotations
 
@@ -111,6 +111,16 @@ def _cmd_ship(args) -> int:
     return 0
 
 
+def _cmd_average(args) -> int:
+    from lognav.policy.checkpoint import atomic_torch_save, average_checkpoints
+
+    rec = average_checkpoints(args.checkpoints)
+    atomic_torch_save(rec, args.out)
+    epochs = ", ".join(str(a["epoch"]) for a in rec["averaged_from"])
+    print(f"wrote {args.out}: the mean of {len(args.checkpoints)} {rec['method']} policies (epochs {epochs})")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="lognav", description=__doc__)
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -156,6 +166,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_eval_commands(sub)
     add_deploy_commands(sub)
+
+    s = sub.add_parser("average", help="the weight average of checkpoints of one run (e.g. RUN/tested/*.pt)")
+    s.add_argument("checkpoints", nargs="+", help=".pt checkpoints of one architecture")
+    s.add_argument("--out", required=True, help="the averaged policy (.pt, actor only)")
+    s.set_defaults(fn=_cmd_average)
 
     s = sub.add_parser("bench", help="speed benchmarks (steps/s, maps/s, training samples/s)")
     s.add_argument("what", choices=["sim", "sensing", "train", "deploy"])

@@ -146,3 +146,41 @@ def load_model(path: str | Path) -> tuple[ActorCritic, dict]:
 def load_policy(path: str | Path) -> Policy:
     """The policy of a `.pt` checkpoint (training or shipped), on the CPU, in eval mode."""
     return Policy(load_model(path)[0], str(path))
+
+
+def _architecture(rec: dict) -> dict:
+    """What a checkpoint's network is built from (frame_stride 1 where a pre-session-8 file has none)."""
+    arch = {k: rec[k] for k in ("method", "frame_shape", "n_frames", "channels")}
+    return arch | {"frame_stride": int(rec.get("frame_stride", 1))}
+
+
+def average_checkpoints(paths: list[str | Path]) -> dict:
+    """The uniform average of the policy weights (and log-std) of checkpoints of one architecture.
+
+    Averaging the checkpoints of one run's last tests (stochastic weight averaging, Izmailov et al. 2018)
+    smooths the epoch-to-epoch swings of PPO fine-tuning. Returns an actor-only record (`policy_record`)
+    with the last checkpoint's other keys and `averaged_from`: `[{"path", "epoch"}]`. Raises
+    CheckpointError naming the first checkpoint whose architecture or weight shapes differ.
+    """
+    if not paths:
+        raise CheckpointError("average_checkpoints: no checkpoints given")
+    recs = [policy_record(read_checkpoint(p)) for p in paths]
+    first = recs[0]
+    for p, rec in zip(paths[1:], recs[1:], strict=True):
+        a, b = _architecture(rec), _architecture(first)
+        for k in a:
+            if a[k] != b[k]:
+                raise CheckpointError(f"{p}: {k} {a[k]} differs from {paths[0]}'s {b[k]}")
+        if {k: tuple(v.shape) for k, v in rec["model"].items()} != {
+            k: tuple(v.shape) for k, v in first["model"].items()
+        }:
+            raise CheckpointError(f"{p}: weights differ in names or shapes from {paths[0]}'s")
+    out = dict(recs[-1])
+    out["model"] = {
+        k: torch.stack([r["model"][k].float() for r in recs]).mean(0).to(first["model"][k].dtype)
+        for k in first["model"]
+    }
+    out["averaged_from"] = [
+        {"path": str(p), "epoch": r.get("epoch")} for p, r in zip(paths, recs, strict=True)
+    ]
+    return out

@@ -4,6 +4,8 @@ Run directory layout (everything a run needs to be understood and resumed):
   config.yaml      the full config of the run
   latest.pt        model + both optimizers + epoch + counters, written atomically every epoch
   best.pt          the checkpoint with the best test reach rate so far
+  tested/epoch_NNNN.pt  the policy (actor only, ~0.5 MB) at every tested epoch, with its test reach: for
+                   choosing or averaging checkpoints after the run (`lognav.eval.checkpoints`)
   pretrain.csv     the imitation warm start's passes (config `pretrain` only)
   log.csv          one row per epoch (EpRet, ReachRate, losses, KL, entropy, samples/s, wall time, time split)
   tb/              TensorBoard events
@@ -26,7 +28,7 @@ import torch
 from tqdm import tqdm
 
 from lognav.errors import LognavError
-from lognav.policy.checkpoint import atomic_torch_save, model_record, read_checkpoint
+from lognav.policy.checkpoint import atomic_torch_save, model_record, policy_record, read_checkpoint
 from lognav.policy.networks import MAP_METHODS
 from lognav.sensing import from_codes
 from lognav.train.backends import make_backend
@@ -384,6 +386,10 @@ class Trainer:
                     atomic_torch_save(self._record(workers), self.run_dir / "latest.pt")
                 if improved:
                     atomic_torch_save(self._record(), self.run_dir / "best.pt")
+                if math.isfinite(reach):
+                    tested = self.run_dir / "tested" / f"epoch_{self.epoch:04d}.pt"
+                    tested.parent.mkdir(exist_ok=True)
+                    atomic_torch_save(policy_record(self._record()), tested)
                 self._log_row(row)
                 bar.update(1)
                 bar.set_postfix(
