@@ -4,8 +4,8 @@ Run directory layout (everything a run needs to be understood and resumed):
   config.yaml      the full config of the run
   latest.pt        model + both optimizers + epoch + counters, written atomically every epoch
   best.pt          the checkpoint with the best test reach rate so far
-  tested/epoch_NNNN.pt  the policy (actor only, ~0.5 MB) at every tested epoch, with its test reach: for
-                   choosing or averaging checkpoints after the run (`lognav.eval.checkpoints`)
+  tested/          epoch_NNNN.pt: the policy at every tested epoch (actor only, 2.1 MB for the map methods),
+                   with its test reach (`last_reach`), for choosing or averaging (`lognav average`) later
   pretrain.csv     the imitation warm start's passes (config `pretrain` only)
   log.csv          one row per epoch (EpRet, ReachRate, losses, KL, entropy, samples/s, wall time, time split)
   tb/              TensorBoard events
