@@ -52,6 +52,7 @@ def test_ship_writes_every_file_and_a_card_with_the_evaluation(run_dir, tmp_path
     assert "seed 3" in card and "trained 2 epochs = 128 samples" in card
     assert "| Env. c | circle2 | logarithmic map | 0.500 |" in card
     assert "map-based" not in card  # only this model's rows (and ORCA's)
+    assert "bit for bit on the CPU type that trained it; on another CPU a retrain is a fresh draw" in card
     rec = torch.load(tmp_path / "models" / "logmap-comb1.pt", weights_only=True)
     assert "optimizers" not in rec and rec["shipped"]["epochs_trained"] == 2 and rec["parts"] == "actor"
     assert not any(k.startswith("critic.") for k in rec["model"])

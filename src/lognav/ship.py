@@ -39,6 +39,12 @@ class ShipError(LognavError, ValueError):
     """A run directory that cannot be shipped; the message names the path and what is missing."""
 
 
+RETRAIN_NOTE = (
+    "bit for bit on the CPU type that trained it; on another CPU a retrain is a fresh draw from the seed "
+    "spread (README, Retraining)"
+)
+
+
 def stride_note(stride: int) -> str:
     """The card's words for the frame stride (nothing for the paper's consecutive frames)."""
     return "" if int(stride) == 1 else f" ({int(stride)} steps = {DT * int(stride):.1f} s apart)"
@@ -192,7 +198,7 @@ def ship(
         f"{hw['cpu']}, {hw['logical_cores']} logical cores, {hw['gpu']}; Python {hw['python']}, "
         f"torch {hw['torch']}; PPO update on {cfg.get('device', 'cpu')}, bf16 autocast "
         f"{'on' if cfg.get('bf16') else 'off'}",
-        f"- retrain: `lognav train --config configs/{name}.yaml` (then `lognav ship runs/{name}`)",
+        f"- retrain: `lognav train --config configs/{name}.yaml` (then `lognav ship runs/{name}`); {RETRAIN_NOTE}",
     ]
     if onnx_info:
         card.append(
