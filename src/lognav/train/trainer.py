@@ -386,9 +386,8 @@ class Trainer:
                     atomic_torch_save(self._record(workers), self.run_dir / "latest.pt")
                 if improved:
                     atomic_torch_save(self._record(), self.run_dir / "best.pt")
-                if math.isfinite(reach):
+                if math.isfinite(reach):  # atomic_torch_save creates tested/
                     tested = self.run_dir / "tested" / f"epoch_{self.epoch:04d}.pt"
-                    tested.parent.mkdir(exist_ok=True)
                     atomic_torch_save(policy_record(self._record()), tested)
                 self._log_row(row)
                 bar.update(1)
