@@ -49,15 +49,21 @@ def model_record(model: ActorCritic) -> dict:
     }
 
 
+def architecture(record: dict) -> dict:
+    """The `ActorCritic` keyword arguments of a checkpoint record (method, frame_shape, n_frames, channels,
+    frame_stride; checkpoints before session 8 have no frame_stride: 1)."""
+    return {
+        "method": record["method"],
+        "frame_shape": tuple(record["frame_shape"]),
+        "n_frames": record["n_frames"],
+        "channels": tuple(record["channels"]),
+        "frame_stride": int(record.get("frame_stride", 1)),
+    }
+
+
 def build_model(record: dict) -> ActorCritic:
     """The network of a checkpoint record; `parts: "actor"` (a shipped model) gives one without a critic."""
-    model = ActorCritic(
-        record["method"],
-        tuple(record["frame_shape"]),
-        record["n_frames"],
-        tuple(record["channels"]),
-        frame_stride=int(record.get("frame_stride", 1)),  # checkpoints before session 8 have none: 1
-    )
+    model = ActorCritic(**architecture(record))
     if record.get("parts") == "actor":
         model.drop_critic()
     model.load_state_dict(record["model"])
@@ -148,12 +154,6 @@ def load_policy(path: str | Path) -> Policy:
     return Policy(load_model(path)[0], str(path))
 
 
-def _architecture(rec: dict) -> dict:
-    """What a checkpoint's network is built from (frame_stride 1 where a pre-session-8 file has none)."""
-    arch = {k: rec[k] for k in ("method", "frame_shape", "n_frames", "channels")}
-    return arch | {"frame_stride": int(rec.get("frame_stride", 1))}
-
-
 def average_checkpoints(paths: list[str | Path]) -> dict:
     """The uniform average of the policy weights (and log-std) of checkpoints of one architecture.
 
@@ -167,7 +167,7 @@ def average_checkpoints(paths: list[str | Path]) -> dict:
     recs = [policy_record(read_checkpoint(p)) for p in paths]
     first = recs[0]
     for p, rec in zip(paths[1:], recs[1:], strict=True):
-        a, b = _architecture(rec), _architecture(first)
+        a, b = architecture(rec), architecture(first)
         for k in a:
             if a[k] != b[k]:
                 raise CheckpointError(f"{p}: {k} {a[k]} differs from {paths[0]}'s {b[k]}")
