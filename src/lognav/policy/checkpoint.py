@@ -166,14 +166,17 @@ def average_checkpoints(paths: list[str | Path]) -> dict:
         raise CheckpointError("average_checkpoints: no checkpoints given")
     recs = [policy_record(read_checkpoint(p)) for p in paths]
     first = recs[0]
+    want = architecture(first)
+
+    def shapes(rec: dict) -> dict:
+        return {k: tuple(v.shape) for k, v in rec["model"].items()}
+
     for p, rec in zip(paths[1:], recs[1:], strict=True):
-        a, b = architecture(rec), architecture(first)
-        for k in a:
-            if a[k] != b[k]:
-                raise CheckpointError(f"{p}: {k} {a[k]} differs from {paths[0]}'s {b[k]}")
-        if {k: tuple(v.shape) for k, v in rec["model"].items()} != {
-            k: tuple(v.shape) for k, v in first["model"].items()
-        }:
+        got = architecture(rec)
+        for k in want:
+            if got[k] != want[k]:
+                raise CheckpointError(f"{p}: {k} {got[k]} differs from {paths[0]}'s {want[k]}")
+        if shapes(rec) != shapes(first):
             raise CheckpointError(f"{p}: weights differ in names or shapes from {paths[0]}'s")
     out = dict(recs[-1])
     out["model"] = {
