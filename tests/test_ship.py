@@ -56,6 +56,10 @@ def test_ship_writes_every_file_and_a_card_with_the_evaluation(run_dir, tmp_path
     rec = torch.load(tmp_path / "models" / "logmap-comb1.pt", weights_only=True)
     assert "optimizers" not in rec and rec["shipped"]["epochs_trained"] == 2 and rec["parts"] == "actor"
     assert not any(k.startswith("critic.") for k in rec["model"])
+    best = torch.load(run_dir / "best.pt", weights_only=True)
+    for k in ("method", "frame_shape", "n_frames", "channels"):
+        assert rec[k] == best[k] and not isinstance(rec[k], tuple)  # as trained, lists as saved
+    assert rec["frame_stride"] == best.get("frame_stride", 1)
 
 
 def test_shipped_checkpoint_acts_like_the_runs_best(run_dir, tmp_path):

@@ -29,7 +29,7 @@ from lognav.errors import LognavError
 from lognav.eval.paper import ENVS, METHOD_LABELS
 from lognav.eval.report import markdown
 from lognav.eval.reproduce import TABLE_HEADERS, table_cells
-from lognav.policy.checkpoint import atomic_torch_save, policy_record, read_checkpoint
+from lognav.policy.checkpoint import architecture, atomic_torch_save, policy_record, read_checkpoint
 from lognav.sim.constants import DT
 
 SHIP_KEYS = ("config", "epoch", "samples", "wall_time", "best_reach", "last_reach")
@@ -154,10 +154,9 @@ def ship(
     hw = hardware()
     models_dir.mkdir(parents=True, exist_ok=True)
 
-    rec = policy_record(
-        {k: best[k] for k in ("format", "method", "frame_shape", "n_frames", "channels", "model")}
-        | {"frame_stride": best.get("frame_stride", 1)}  # checkpoints before session 8 have none: stride 1
-    )
+    # the network's keyword arguments, tuples stored as lists as in every saved record
+    arch = {k: list(v) if isinstance(v, tuple) else v for k, v in architecture(best).items()}
+    rec = policy_record({"format": best["format"], "model": best["model"]} | arch)
     rec.update({k: best.get(k) for k in SHIP_KEYS})
     rec["shipped"] = {
         "run": str(run_dir),
