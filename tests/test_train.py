@@ -12,9 +12,9 @@ from conftest import TINY_TRAIN as TINY
 from lognav.policy import ActorCritic, from_command, load_policy, to_command
 from lognav.sim import V_MAX, W_MAX
 from lognav.train import ConfigError, Trainer, TrainingError, load_config
-from lognav.train.config import validate_config
+from lognav.train.config import TrainConfig, validate_config
 from lognav.train.gae import compute_gae
-from lognav.train.ppo import ppo_losses
+from lognav.train.ppo import bound_loss, ppo_losses, ppo_update
 
 
 def tiny(**kw):
@@ -53,7 +53,7 @@ def test_first_minibatch_ratio_is_one_and_clipped_loss_matches_hand():
         act = d.sample()
         old = d.log_prob(act).sum(-1)
     adv = torch.tensor([1.0, -1.0, 2.0, -0.5, 0.3, -2.0])
-    pg, _, _, kl, clipfrac, ratio = ppo_losses(m, frames, goal, act, old, adv, torch.zeros(6), 0.2)
+    pg, _, _, kl, clipfrac, ratio, _ = ppo_losses(m, frames, goal, act, old, adv, torch.zeros(6), 0.2)
     np.testing.assert_allclose(ratio.detach().numpy(), 1.0, atol=1e-6)
     assert abs(pg.item() + adv.mean().item()) < 1e-6 and abs(kl.item()) < 1e-7 and clipfrac.item() == 0
     # shifted old log-probs give known ratios: hand-computed clipped surrogate
@@ -72,6 +72,48 @@ def test_first_minibatch_ratio_is_one_and_clipped_loss_matches_hand():
     assert abs(pg.item() - hand) < 1e-5
 
 
+def test_bound_loss_is_zero_in_the_box_and_squared_excess_outside():
+    mean = torch.tensor([[0.5, -1.0], [-3.0, 0.2], [1.5, -2.0]])
+    assert bound_loss(mean[:1]).item() == 0.0
+    np.testing.assert_allclose(bound_loss(mean).item(), (0 + 4.0 + 0.25 + 1.0) / 3, rtol=1e-6)
+
+
+def _update_with_mean_past_the_box(bound_coef: float) -> float:
+    """The raw v-mean after 4 PPO passes with zero advantages, starting at -3 (v = 0: past the box)."""
+    torch.manual_seed(3)
+    m = ActorCritic("angular", (48,), 3)
+    with torch.no_grad():
+        m.actor.head.weight.zero_()
+        m.actor.head.bias.copy_(torch.tensor([-3.0, 0.0]))
+    f, g = torch.rand(64, 3, 48), torch.randn(64, 3)
+    with torch.no_grad():
+        d = m.dist(f, g)
+        a = d.sample()
+        batch = {"frames": f, "goal": g, "act": a, "logp": d.log_prob(a).sum(-1)}
+    batch |= {"adv": torch.zeros(64), "ret": torch.zeros(64)}
+    cfg = TrainConfig(
+        name="t",
+        method="angular",
+        scenarios=[{"scenario": "crowd"}],
+        bound_coef=bound_coef,
+        minibatch_size=64,
+        lr_policy=0.01,
+        target_kl=None,
+    )
+    pi_opt = torch.optim.Adam(m.policy_parameters(), lr=cfg.lr_policy)
+    v_opt = torch.optim.Adam(m.value_parameters(), lr=cfg.lr_value)
+    stats = ppo_update(m, pi_opt, v_opt, batch, cfg, np.random.default_rng(0))
+    assert stats["bound"] > 2.0  # logged ((3 - 1)^2 = 4 at the start) whether or not it is in the loss
+    with torch.no_grad():
+        return float(m.actor(f, g)[:, 0].mean())
+
+
+def test_bound_loss_pulls_a_mean_past_the_command_box_back_and_is_off_by_default():
+    assert TrainConfig(name="t", method="angular", scenarios=[{"scenario": "crowd"}]).bound_coef == 0.0
+    assert _update_with_mean_past_the_box(0.0) == pytest.approx(-3.0, abs=1e-4)  # no signal: it stays
+    assert _update_with_mean_past_the_box(1.0) > -2.9
+
+
 def test_bf16_update_keeps_first_ratio_near_one():
     torch.manual_seed(2)
     m = ActorCritic("logmap", (48, 48), 3)
@@ -80,7 +122,7 @@ def test_bf16_update_keeps_first_ratio_near_one():
         d = m.dist(f, g)
         a = d.sample()
         old = d.log_prob(a).sum(-1)
-    *_, ratio = ppo_losses(m, f, g, a, old, torch.ones(8), torch.zeros(8), 0.2, bf16=True)
+    *_, ratio, _ = ppo_losses(m, f, g, a, old, torch.ones(8), torch.zeros(8), 0.2, bf16=True)
     assert float((ratio.detach() - 1).abs().max()) < 0.02
 
 

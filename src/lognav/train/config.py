@@ -100,6 +100,13 @@ class TrainConfig(_Strict):
     update_epochs: int = Field(default=4, ge=1, description="ours: passes over each epoch's batch")
     minibatch_size: int = Field(default=500, ge=1, description="ours: 4 minibatches of the 2000 samples")
     ent_coef: float = Field(default=0.0, ge=0, description="ours: the learned log-std explores enough")
+    bound_coef: float = Field(
+        default=0.0,
+        ge=0,
+        description="ours: weight of sum((|raw mean| - 1)+^2), which keeps the policy's raw mean on the "
+        "command box; past the box every sample clips to the same command (v = 0), nothing pulls the mean "
+        "back and a stalled robot stops exploring (rl_games' bounds loss; session 10). 0: off",
+    )
     max_grad_norm: float = Field(default=0.5, gt=0, description="ours: per network")
     norm_adv: bool = Field(default=True, description="ours: advantages normalised per minibatch")
     target_kl: float | None = Field(

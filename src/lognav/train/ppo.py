@@ -14,8 +14,16 @@ class NonFiniteLossError(FloatingPointError):
     """A loss became NaN or inf; the update is abandoned before any parameter changes."""
 
 
+def bound_loss(mean: torch.Tensor) -> torch.Tensor:
+    """`sum((|mean| - 1)+^2)` over the action dims, averaged over the rows of `mean` `(B, 2)` (raw units).
+
+    Zero inside the command box [-1, 1]^2 (`lognav.policy.actions`); outside it, a pull back to the box.
+    """
+    return torch.relu(mean.abs() - 1.0).pow(2).sum(-1).mean()
+
+
 def ppo_losses(model: ActorCritic, frames, goal, act, old_logp, adv, ret, clip: float, bf16: bool = False):
-    """Per-minibatch losses: (policy loss, value loss, entropy, approx KL, clip fraction, ratio).
+    """Per-minibatch losses: (policy loss, value loss, entropy, approx KL, clip fraction, ratio, bound loss).
 
     bf16: run the networks under bfloat16 autocast (on the device the frames are on); log-probs, ratios and
     losses stay float32.
@@ -34,7 +42,7 @@ def ppo_losses(model: ActorCritic, frames, goal, act, old_logp, adv, ret, clip: 
     with torch.no_grad():
         kl = ((ratio - 1) - log_ratio).mean()
         clipfrac = ((ratio - 1).abs() > clip).float().mean()
-    return pg, v_loss, ent, kl, clipfrac, ratio
+    return pg, v_loss, ent, kl, clipfrac, ratio, bound_loss(mean)
 
 
 def ppo_update(
@@ -54,11 +62,12 @@ def ppo_update(
     (the critic warm-up after an imitation warm start).
     demos, bc_weight: with a weight > 0, every minibatch adds `bc_weight` times the cloning loss of
     `minibatch_size` demonstration rows drawn from `rng` (config `pretrain.bc_coef`).
-    Statistics: means of pi_loss, v_loss, entropy, kl, clipfrac, and bc_loss (NaN without the cloning term).
+    Statistics: means of pi_loss, v_loss, entropy, kl, clipfrac, bound (the bound loss, logged whatever
+    `bound_coef`), and bc_loss (NaN without the cloning term).
     Raises NonFiniteLossError (before stepping) if a loss is not finite.
     """
     n = batch["act"].shape[0]
-    stats = {"pi_loss": [], "v_loss": [], "entropy": [], "kl": [], "clipfrac": [], "bc_loss": []}
+    stats = {"pi_loss": [], "v_loss": [], "entropy": [], "kl": [], "clipfrac": [], "bc_loss": [], "bound": []}
     cloning = update_policy and demos is not None and bc_weight > 0.0
     for _ in range(cfg.update_epochs):
         perm = torch.as_tensor(rng.permutation(n)).to(batch["act"].device)
@@ -68,7 +77,7 @@ def ppo_update(
             adv = batch["adv"][mb]
             if cfg.norm_adv and adv.numel() > 1:
                 adv = (adv - adv.mean()) / (adv.std() + 1e-8)
-            pg, v_loss, ent, kl, clipfrac, _ = ppo_losses(
+            pg, v_loss, ent, kl, clipfrac, _, bound = ppo_losses(
                 model,
                 batch["frames"][mb],
                 batch["goal"][mb],
@@ -79,7 +88,7 @@ def ppo_update(
                 cfg.clip,
                 cfg.bf16,
             )
-            loss = pg - cfg.ent_coef * ent + v_loss if update_policy else v_loss
+            loss = pg - cfg.ent_coef * ent + cfg.bound_coef * bound + v_loss if update_policy else v_loss
             bc = torch.zeros(())
             if cloning:
                 idx = rng.integers(demos["act"].shape[0], size=cfg.minibatch_size)
@@ -99,7 +108,14 @@ def ppo_update(
             if update_policy:
                 pi_opt.step()
             v_opt.step()
-            measured = {"pi_loss": pg, "v_loss": v_loss, "entropy": ent, "kl": kl, "clipfrac": clipfrac}
+            measured = {
+                "pi_loss": pg,
+                "v_loss": v_loss,
+                "entropy": ent,
+                "kl": kl,
+                "clipfrac": clipfrac,
+                "bound": bound,
+            }
             if cloning:
                 measured["bc_loss"] = bc
             for k, v in measured.items():

@@ -52,6 +52,7 @@ LOG_FIELDS = [
     "kl",
     "clipfrac",
     "bc_loss",
+    "bound",
     "log_std_v",
     "log_std_w",
     "samples_per_s",
