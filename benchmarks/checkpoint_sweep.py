@@ -8,6 +8,7 @@ scenario) and writes `OUT/sweep.csv` and `OUT/sweep.png`. It answers "when in tr
 or go?" (docs/decisions.md, session 10: the corridor is lost while the crowd and circle are learnt).
 
 Usage: python benchmarks/checkpoint_sweep.py RUN --scenario narrow corridor --episodes 20 --out DIR
+       python benchmarks/checkpoint_sweep.py --compare DIR1 DIR2 ... --column corridor_Ar --out FIG.png
 """
 
 from __future__ import annotations
@@ -83,14 +84,42 @@ def plot(rows: list[dict], scenarios: list[str], title: str, path: Path) -> None
     plt.close(fig)
 
 
+def compare(dirs: list[Path], column: str, path: Path) -> None:
+    """One column (e.g. `corridor_Ar`) of several sweeps' `sweep.csv` against the epoch, one line per sweep."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    for d in dirs:
+        with open(d / "sweep.csv", newline="") as f:
+            rows = list(csv.DictReader(f))
+        ax.plot([int(r["epoch"]) for r in rows], [float(r[column]) for r in rows], "-o", ms=3, label=d.name)
+    ax.set(xlabel="epoch", ylabel=column, ylim=(-0.02, 1.02), title=f"{column} of tested checkpoints")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    print(f"wrote {path}")
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("run", type=Path, help="a training run directory with tested/epoch_*.pt")
-    p.add_argument("--scenario", nargs="+", required=True)
+    p.add_argument("run", type=Path, nargs="?", help="a training run directory with tested/epoch_*.pt")
+    p.add_argument("--scenario", nargs="+")
     p.add_argument("--episodes", type=int, default=20)
     p.add_argument("--out", type=Path, required=True, help="folder for the per-checkpoint JSON, CSV and PNG")
     p.add_argument("--threads", type=int, default=1, help="torch threads (1 is fastest on shared cores)")
+    p.add_argument("--compare", type=Path, nargs="+", help="instead: plot --column of these sweep folders")
+    p.add_argument("--column", default="corridor_Ar", help="with --compare: the sweep.csv column to plot")
     a = p.parse_args()
+    if a.compare:
+        compare(a.compare, a.column, a.out)
+        return
+    if a.run is None or not a.scenario:
+        p.error("a run and --scenario are needed (or --compare)")
     rows = sweep(a.run, a.scenario, a.episodes, a.out, a.threads)
     keys = list(rows[0])
     print("| " + " | ".join(keys) + " |\n|" + "---|" * len(keys))
