@@ -1,0 +1,53 @@
+"""The analysis scripts under benchmarks/ that the README tells people to run."""
+
+import csv
+import importlib.util
+from pathlib import Path
+
+import pytest
+from conftest import TINY_TRAIN as TINY
+
+from lognav.train import Trainer
+from lognav.train.config import validate_config
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def load_script(name: str):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "benchmarks" / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_checkpoint_sweep_evaluates_each_tested_checkpoint_once_and_plots(tmp_path, monkeypatch):
+    sweep_mod = load_script("checkpoint_sweep")
+    run = tmp_path / "run"
+    Trainer(validate_config({"name": "tiny", **TINY, "epochs": 2}), run).train(progress=False)
+    out = tmp_path / "sweep"
+    rows = sweep_mod.sweep(run, ["real_static"], 1, out)
+    with open(run / "log.csv", newline="") as f:
+        reach = [float(r["ReachRate"]) for r in csv.DictReader(f)]
+    assert [r["epoch"] for r in rows] == [1, 2] and [r["test_reach"] for r in rows] == reach
+    assert all(0.0 <= r["real_static_Ar"] <= 1.0 for r in rows)
+    assert sorted(p.name for p in out.glob("*.json")) == ["epoch_0001.json", "epoch_0002.json"]
+
+    def no_eval(*a, **k):
+        raise AssertionError("a cached checkpoint was evaluated again")
+
+    monkeypatch.setattr("lognav.eval.report.run_eval", no_eval)
+    assert sweep_mod.sweep(run, ["real_static"], 1, out) == rows  # from the cache
+    sweep_mod.plot(rows, ["real_static"], "tiny", out / "sweep.png")
+    with open(out / "sweep.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    sweep_mod.compare([out, out], "real_static_Ar", tmp_path / "cmp.png")
+    assert (out / "sweep.png").stat().st_size > 0 and (tmp_path / "cmp.png").stat().st_size > 0
+
+
+def test_checkpoint_sweep_names_a_run_without_tested_checkpoints(tmp_path):
+    sweep_mod = load_script("checkpoint_sweep")
+    (tmp_path / "log.csv").write_text("epoch,ReachRate\n")
+    with pytest.raises(SystemExit, match="no epoch_"):
+        sweep_mod.sweep(tmp_path, ["real_static"], 1, tmp_path / "out")
