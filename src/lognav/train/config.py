@@ -105,7 +105,8 @@ class TrainConfig(_Strict):
         ge=0,
         description="ours: weight of sum((|raw mean| - 1)+^2), which keeps the policy's raw mean on the "
         "command box; past the box every sample clips to the same command (v = 0), nothing pulls the mean "
-        "back and a stalled robot stops exploring (rl_games' bounds loss; session 10). 0: off",
+        "back and a stalled robot stops exploring (rl_games' bounds loss). 0: off. Session 10 tried 1.0 on "
+        "logmap-comb1: the stalls became collisions and Ar fell (benchmarks/results/session10-trials/)",
     )
     max_grad_norm: float = Field(default=0.5, gt=0, description="ours: per network")
     norm_adv: bool = Field(default=True, description="ours: advantages normalised per minibatch")
