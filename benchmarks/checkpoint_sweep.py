@@ -21,18 +21,19 @@ from pathlib import Path
 import numpy as np
 
 
-def test_reach(run: Path) -> dict[int, float]:
-    """`{epoch: ReachRate}` of the run's in-training tests (`RUN/log.csv`)."""
+def test_log(run: Path) -> dict[int, tuple[float, float]]:
+    """`{epoch: (ReachRate, wall_time min)}` of the run's in-training tests (`RUN/log.csv`; the wall time
+    is the training time so far, warm start included, summed over resumes)."""
     with open(run / "log.csv", newline="") as f:
         return {
-            int(r["epoch"]): float(r["ReachRate"])
+            int(r["epoch"]): (float(r["ReachRate"]), float(r["wall_time"]) / 60.0)
             for r in csv.DictReader(f)
             if r["ReachRate"] not in ("", "nan")
         }
 
 
 def sweep(run: Path, scenarios: list[str], episodes: int, out: Path, threads: int = 1) -> list[dict]:
-    """One row per tested checkpoint: `{"epoch", "test_reach", "<scenario>_Ar", "<scenario>_timeout"}`."""
+    """One row per tested checkpoint: `{"epoch", "wall_min", "test_reach", "<scenario>_Ar", "<scenario>_timeout"}`."""
     from tqdm import tqdm
 
     from lognav.eval.metrics import jsonable
@@ -42,7 +43,7 @@ def sweep(run: Path, scenarios: list[str], episodes: int, out: Path, threads: in
     if not ckpts:
         raise SystemExit(f"{run}/tested: no epoch_*.pt (runs before session 9 keep no tested checkpoints)")
     out.mkdir(parents=True, exist_ok=True)
-    reach, rows = test_reach(run), []
+    tests, rows = test_log(run), []
     for c in tqdm(ckpts, desc=run.name, unit="ckpt"):
         cache = out / f"{c.stem}.json"
         m = json.loads(cache.read_text()) if cache.is_file() else {}
@@ -56,7 +57,8 @@ def sweep(run: Path, scenarios: list[str], episodes: int, out: Path, threads: in
             tmp.write_text(json.dumps(m))
             tmp.replace(cache)
         epoch = int(c.stem.split("_")[1])
-        row = {"epoch": epoch, "test_reach": reach.get(epoch, float("nan"))}
+        reach, wall = tests.get(epoch, (float("nan"), float("nan")))
+        row = {"epoch": epoch, "wall_min": wall, "test_reach": reach}
         for s in scenarios:
             row[f"{s}_Ar"], row[f"{s}_timeout"] = m[s]["Ar"], m[s]["timeout"]
         rows.append(row)

@@ -27,8 +27,10 @@ def test_checkpoint_sweep_evaluates_each_tested_checkpoint_once_and_plots(tmp_pa
     out = tmp_path / "sweep"
     rows = sweep_mod.sweep(run, ["real_static"], 1, out)
     with open(run / "log.csv", newline="") as f:
-        reach = [float(r["ReachRate"]) for r in csv.DictReader(f)]
-    assert [r["epoch"] for r in rows] == [1, 2] and [r["test_reach"] for r in rows] == reach
+        log = list(csv.DictReader(f))
+    assert [r["epoch"] for r in rows] == [1, 2]
+    assert [r["test_reach"] for r in rows] == [float(r["ReachRate"]) for r in log]
+    assert [r["wall_min"] for r in rows] == [float(r["wall_time"]) / 60 for r in log]
     assert all(0.0 <= r["real_static_Ar"] <= 1.0 for r in rows)
     assert sorted(p.name for p in out.glob("*.json")) == ["epoch_0001.json", "epoch_0002.json"]
 
