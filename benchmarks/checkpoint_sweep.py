@@ -20,8 +20,10 @@ from pathlib import Path
 
 import numpy as np
 
+from lognav.eval.report import fmt, markdown, write_csv
 
-def test_log(run: Path) -> dict[int, tuple[float, float]]:
+
+def read_test_log(run: Path) -> dict[int, tuple[float, float]]:
     """`{epoch: (ReachRate, wall_time min)}` of the run's in-training tests (`RUN/log.csv`; the wall time
     is the training time so far, warm start included, summed over resumes)."""
     with open(run / "log.csv", newline="") as f:
@@ -43,7 +45,7 @@ def sweep(run: Path, scenarios: list[str], episodes: int, out: Path, threads: in
     if not ckpts:
         raise SystemExit(f"{run}/tested: no epoch_*.pt (runs before session 9 keep no tested checkpoints)")
     out.mkdir(parents=True, exist_ok=True)
-    tests, rows = test_log(run), []
+    tests, rows = read_test_log(run), []
     for c in tqdm(ckpts, desc=run.name, unit="ckpt"):
         cache = out / f"{c.stem}.json"
         m = json.loads(cache.read_text()) if cache.is_file() else {}
@@ -65,45 +67,46 @@ def sweep(run: Path, scenarios: list[str], episodes: int, out: Path, threads: in
     return rows
 
 
-def plot(rows: list[dict], scenarios: list[str], title: str, path: Path) -> None:
-    """Test reach and each scenario's Ar (solid) and timeout (dotted) against the epoch."""
+def _figure():
+    """`(plt, fig, ax)`: one 7 x 3.6 in axes, headless."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    e = [r["epoch"] for r in rows]
     fig, ax = plt.subplots(figsize=(7, 3.6))
+    return plt, fig, ax
+
+
+def _save(plt, fig, ax, ylabel: str, title: str, path: Path) -> None:
+    """Rates against the epoch: labels, grid, legend, PNG at `path`."""
+    ax.set(xlabel="epoch", ylabel=ylabel, ylim=(-0.02, 1.02), title=title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def plot(rows: list[dict], scenarios: list[str], title: str, path: Path) -> None:
+    """Test reach and each scenario's Ar (solid) and timeout (dotted) against the epoch."""
+    plt, fig, ax = _figure()
+    e = [r["epoch"] for r in rows]
     ax.plot(e, [r["test_reach"] for r in rows], "k-o", ms=3, label="in-training test reach")
     for s, color in zip(scenarios, plt.rcParams["axes.prop_cycle"].by_key()["color"], strict=False):
         ax.plot(e, [r[f"{s}_Ar"] for r in rows], "-o", ms=3, color=color, label=f"{s} Ar")
         ax.plot(e, [r[f"{s}_timeout"] for r in rows], ":", color=color, label=f"{s} timeout")
-    ax.set(xlabel="epoch", ylabel="rate", ylim=(-0.02, 1.02), title=title)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _save(plt, fig, ax, "rate", title, path)
 
 
 def compare(dirs: list[Path], column: str, path: Path) -> None:
     """One column (e.g. `corridor_Ar`) of several sweeps' `sweep.csv` against the epoch, one line per sweep."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 3.6))
+    plt, fig, ax = _figure()
     for d in dirs:
         with open(d / "sweep.csv", newline="") as f:
             rows = list(csv.DictReader(f))
         ax.plot([int(r["epoch"]) for r in rows], [float(r[column]) for r in rows], "-o", ms=3, label=d.name)
-    ax.set(xlabel="epoch", ylabel=column, ylim=(-0.02, 1.02), title=f"{column} of tested checkpoints")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _save(plt, fig, ax, column, f"{column} of tested checkpoints", path)
     print(f"wrote {path}")
 
 
@@ -124,18 +127,13 @@ def main() -> None:
         p.error("a run and --scenario are needed (or --compare)")
     rows = sweep(a.run, a.scenario, a.episodes, a.out, a.threads)
     keys = list(rows[0])
-    print("| " + " | ".join(keys) + " |\n|" + "---|" * len(keys))
-    for r in rows:
-        print("| " + " | ".join(f"{r[k]:.3f}" if isinstance(r[k], float) else str(r[k]) for k in keys) + " |")
+    print(markdown(keys, [[fmt(r[k]) for k in keys] for r in rows]))
     for s in a.scenario:
         x, y = np.array([r["test_reach"] for r in rows]), np.array([r[f"{s}_Ar"] for r in rows])
         ok = np.isfinite(x)
         if ok.sum() > 2 and y[ok].std() > 0:
             print(f"corr(test reach, {s} Ar) = {np.corrcoef(x[ok], y[ok])[0, 1]:.2f}")
-    with open(a.out / "sweep.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys)
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(a.out / "sweep.csv", rows)
     plot(
         rows,
         a.scenario,

@@ -40,10 +40,7 @@ def test_checkpoint_sweep_evaluates_each_tested_checkpoint_once_and_plots(tmp_pa
     monkeypatch.setattr("lognav.eval.report.run_eval", no_eval)
     assert sweep_mod.sweep(run, ["real_static"], 1, out) == rows  # from the cache
     sweep_mod.plot(rows, ["real_static"], "tiny", out / "sweep.png")
-    with open(out / "sweep.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    sweep_mod.write_csv(out / "sweep.csv", rows)
     sweep_mod.compare([out, out], "real_static_Ar", tmp_path / "cmp.png")
     assert (out / "sweep.png").stat().st_size > 0 and (tmp_path / "cmp.png").stat().st_size > 0
 
