@@ -416,6 +416,22 @@ def test_averaged_checkpoint_is_the_mean_of_the_weights_and_refuses_other_networ
     assert "checkpoint not found" in capsys.readouterr().err
 
 
+def test_the_policy_learning_rate_steps_down_at_lr_step_epoch_and_the_critic_rate_does_not(tmp_path):
+    from lognav.train.trainer import lr_factor, policy_lr_factor
+
+    cfg = tiny(epochs=4, lr_step_epoch=2, lr_step_factor=0.25)
+    assert [policy_lr_factor(cfg, e) for e in range(4)] == [1.0, 1.0, 0.25, 0.25]
+    assert [lr_factor(cfg, e) for e in range(4)] == [1.0] * 4
+    assert policy_lr_factor(tiny(epochs=4), 3) == 1.0  # off by default
+    both = tiny(epochs=4, anneal_lr=True, lr_step_epoch=2, lr_step_factor=0.5)
+    assert policy_lr_factor(both, 2) == pytest.approx(0.25)  # the step multiplies the annealed rate
+    Trainer(cfg, tmp_path).train(epochs=2, progress=False)
+    r = Trainer.resume(tmp_path)  # the step depends on the epoch only, so a resumed run gets it too
+    r.train(epochs=3, progress=False)
+    assert r.pi_opt.param_groups[0]["lr"] == pytest.approx(cfg.lr_policy * 0.25)
+    assert r.v_opt.param_groups[0]["lr"] == pytest.approx(cfg.lr_value)
+
+
 def test_annealed_learning_rates_fall_linearly_and_resume_at_the_same_rate(tmp_path):
     from lognav.train.trainer import lr_factor
 

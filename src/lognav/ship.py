@@ -231,6 +231,11 @@ def ship(
             )
     if cfg.get("anneal_lr"):
         card.append("- learning rates annealed linearly to 1/epochs of their Table I values (`anneal_lr`)")
+    if cfg.get("lr_step_epoch") is not None:
+        card.append(
+            f"- policy learning rate x{cfg.get('lr_step_factor', 0.25):g} from epoch {cfg['lr_step_epoch']} on "
+            "(`lr_step_epoch`; the critic's is unchanged)"
+        )
     notes = run_dir / "NOTES.md"
     if notes.is_file():
         card += ["", "## Notes on this run", "", notes.read_text().strip()]

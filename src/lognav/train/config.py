@@ -94,6 +94,16 @@ class TrainConfig(_Strict):
         description="ours: both learning rates fall linearly, from their value at epoch 1 to 1/epochs of it at the "
         "last epoch (CleanRL's default); off: constant, as in Table I",
     )
+    lr_step_epoch: int | None = Field(
+        default=None,
+        ge=0,
+        description="ours: from this epoch (0-based count of finished epochs) on, the policy's learning rate is "
+        "multiplied by lr_step_factor; the critic's is not, so it keeps tracking the slower policy. None: off. "
+        "Session 11 tried 100 x 0.25 on logmap-comb1 (circle2 peaks near epoch 100, later epochs swing)",
+    )
+    lr_step_factor: float = Field(
+        default=0.25, gt=0, le=1, description="ours: the policy learning-rate multiplier after lr_step_epoch"
+    )
     gamma: float = Field(default=0.99, gt=0, le=1, description="Table I")
     lam: float = Field(default=0.95, ge=0, le=1, description="GAE lambda, Table I")
     clip: float = Field(default=0.2, gt=0, description="PPO clip ratio, Table I")

@@ -88,6 +88,13 @@ def lr_factor(cfg: TrainConfig, epoch: int) -> float:
     return max(1.0 - epoch / cfg.epochs, 1.0 / cfg.epochs)
 
 
+def policy_lr_factor(cfg: TrainConfig, epoch: int) -> float:
+    """The policy's learning-rate multiplier after `epoch` finished epochs: `lr_factor`, times
+    `lr_step_factor` from `lr_step_epoch` on (the critic's rate has no step). Depends on the epoch only."""
+    step = cfg.lr_step_factor if cfg.lr_step_epoch is not None and epoch >= cfg.lr_step_epoch else 1.0
+    return lr_factor(cfg, epoch) * step
+
+
 def learner_device(name: str) -> torch.device:
     """The device of the PPO update; a clear error where CUDA is asked for and this torch has none."""
     if name == "cuda" and not torch.cuda.is_available():
@@ -315,10 +322,12 @@ class Trainer:
                 t0 = time.perf_counter()
                 batch = self._batch(parts)
                 self.learner.train()
-                factor = lr_factor(cfg, self.epoch)
-                for opt, lr in ((self.pi_opt, cfg.lr_policy), (self.v_opt, cfg.lr_value)):
+                for opt, lr in (
+                    (self.pi_opt, cfg.lr_policy * policy_lr_factor(cfg, self.epoch)),
+                    (self.v_opt, cfg.lr_value * lr_factor(cfg, self.epoch)),
+                ):
                     for group in opt.param_groups:
-                        group["lr"] = lr * factor
+                        group["lr"] = lr
                 try:
                     frozen = cfg.pretrain is not None and self.epoch < cfg.pretrain.critic_epochs
                     stats = ppo_update(
