@@ -233,7 +233,7 @@ def ship(
         card.append("- learning rates annealed linearly to 1/epochs of their Table I values (`anneal_lr`)")
     if cfg.get("lr_step_epoch") is not None:
         card.append(
-            f"- policy learning rate x{cfg.get('lr_step_factor', 0.25):g} from epoch {cfg['lr_step_epoch']} on "
+            f"- policy learning rate x{cfg['lr_step_factor']:g} from epoch {cfg['lr_step_epoch']} on "
             "(`lr_step_epoch`; the critic's is unchanged)"
         )
     notes = run_dir / "NOTES.md"
