@@ -18,6 +18,8 @@ epochs: 250   # session 7: 150 -> 250 (benchmarks/results/session7-trials/)
 steps_per_epoch: 2000
 lr_policy: 0.0003
 lr_value: 0.001
+lr_step_epoch: 60   # session 11: policy learning rate x0.25 from epoch 60 (the critic's unchanged)
+lr_step_factor: 0.25
 gamma: 0.99
 lam: 0.95
 clip: 0.2

@@ -313,6 +313,18 @@ def test_shipped_configs_validate():
         assert cfg.steps_per_epoch == 2000 and cfg.lr_policy == 3e-4 and cfg.lr_value == 1e-3
 
 
+def test_shipped_configs_share_every_training_choice():
+    """The paper's fairness rule: the eight configs differ only in the method and the training set."""
+    from pathlib import Path
+
+    dumps = [load_config(f).model_dump() for f in sorted(Path(__file__).parents[1].glob("configs/*.yaml"))]
+    per_combo = {"name", "method", "scenarios", "curriculum", "eval_scenarios"}
+    shared = {k: v for k, v in dumps[0].items() if k not in per_combo}
+    for d in dumps[1:]:
+        assert {k: v for k, v in d.items() if k not in per_combo} == shared, d["name"]
+    assert shared["lr_step_epoch"] == 60 and shared["lr_step_factor"] == 0.25  # session 11's adoption
+
+
 @pytest.mark.skipif(torch.cuda.is_available(), reason="checks the message on a machine without a GPU")
 def test_cuda_learner_without_a_gpu_is_a_clear_error(tmp_path):
     with pytest.raises(TrainingError, match="device: cuda.*sees no CUDA GPU"):

@@ -1,0 +1,73 @@
+"""README's Table II from a new `lognav reproduce` table2.json, with the Ar of a previous one beside it.
+
+Usage: python compare_tables.py NEW/table2.json OLD/table2.json
+Prints the markdown table (bold: best learned policy per environment, highest Ar / lowest Aav), then one
+line per row: Ar old -> new, collision and timeout rates old -> new.
+"""
+
+import json
+import sys
+
+ENV_NAMES = {
+    "Env. a": "a (crowd + narrow, Comb2)",
+    "Env. b": "b (circle1, Comb1)",
+    "Env. c": "c (circle2, Comb1)",
+    "Env. d": "d (cross, Comb1)",
+    "Env. e": "e (corridor, Comb1)",
+}
+
+
+def key(row: dict) -> tuple:
+    return row["env"], row["scenario"], row["method"]
+
+
+def fmt(x: float | None, digits: int = 3) -> str:
+    return "-" if x is None else f"{x:.{digits}f}"
+
+
+def collision(row: dict) -> float:
+    return row["collision_static"] + row["collision_robot"] + row["collision_pedestrian"]
+
+
+def markdown(new: dict, old: dict) -> list[str]:
+    prev = {key(r): r for r in old["rows"]}
+    rows = [r for r in new["rows"] if r["env"] != "Env. a" or "+" in r["scenario"]]  # Env. a: combined rows
+    out = [
+        "| Env. | method | Ar | paper Ar | Aav | paper Aav | Atd | paper Atd | Ar session 7 |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for env, label in ENV_NAMES.items():
+        group = [r for r in rows if r["env"] == env]
+        learned = [r for r in group if not r["note"]]
+        best_ar = max(r["Ar"] for r in learned)
+        best_aav = min(r["Aav"] for r in learned if r["Aav"] is not None)
+        for i, r in enumerate(group):
+            ar, aav = fmt(r["Ar"]), fmt(r["Aav"])
+            if not r["note"] and r["Ar"] == best_ar:
+                ar = f"**{ar}**"
+            if not r["note"] and r["Aav"] == best_aav:
+                aav = f"**{aav}**"
+            paper_aav = "-" if r["paper_Aav"] is None else f"{r['paper_Aav']:g}"
+            out.append(
+                f"| {label if i == 0 else ''} | {r['method']} | {ar} | {fmt(r['paper_Ar'])} | {aav} | {paper_aav} | "
+                f"{fmt(r['Atd'], 2)} | {fmt(r['paper_Atd'])} | {fmt(prev[key(r)]['Ar'])} |"
+            )
+    return out
+
+
+def changes(new: dict, old: dict) -> list[str]:
+    prev = {key(r): r for r in old["rows"]}
+    out = []
+    for r in new["rows"]:
+        p = prev[key(r)]
+        out.append(
+            f"{r['env']:7s} {r['scenario']:26s} {r['method']:18s} {p['Ar']:.3f} -> {r['Ar']:.3f} "
+            f"({r['Ar'] - p['Ar']:+.3f})  coll {collision(p):.3f}->{collision(r):.3f} "
+            f"timeout {p['timeout']:.3f}->{r['timeout']:.3f}"
+        )
+    return out
+
+
+if __name__ == "__main__":
+    new, old = (json.load(open(f)) for f in sys.argv[1:3])
+    print("\n".join(markdown(new, old) + [""] + changes(new, old)))
