@@ -100,7 +100,8 @@ class TrainConfig(_Strict):
         description="ours: from this epoch (0-based count of finished epochs) on, the policy's learning rate is "
         "multiplied by lr_step_factor; the critic's is not, so it keeps tracking the slower policy. None: off. "
         "Session 11 on logmap-comb1: 100 x 0.25 gave -0.008 Ar on b-e over four paired seeds; 60 x 0.25 gave "
-        "+0.085 over two and is adopted for the next retrain of the set (benchmarks/results/session11-trials/)",
+        "+0.079 over three and is in all eight shipped configs since session 12; it costs map-based -0.126 over "
+        "two paired seeds (benchmarks/results/session11-trials/, session12-retrain/)",
     )
     lr_step_factor: float = Field(
         default=0.25, gt=0, le=1, description="ours: the policy learning-rate multiplier after lr_step_epoch"
