@@ -8,6 +8,8 @@ line per row: Ar old -> new, collision and timeout rates old -> new.
 import json
 import sys
 
+from lognav.eval.report import fmt, markdown
+
 ENV_NAMES = {
     "Env. a": "a (crowd + narrow, Comb2)",
     "Env. b": "b (circle1, Comb1)",
@@ -21,21 +23,15 @@ def key(row: dict) -> tuple:
     return row["env"], row["scenario"], row["method"]
 
 
-def fmt(x: float | None, digits: int = 3) -> str:
-    return "-" if x is None else f"{x:.{digits}f}"
-
-
 def collision(row: dict) -> float:
     return row["collision_static"] + row["collision_robot"] + row["collision_pedestrian"]
 
 
-def markdown(new: dict, old: dict) -> list[str]:
+def table(new: dict, old: dict) -> str:
     prev = {key(r): r for r in old["rows"]}
     rows = [r for r in new["rows"] if r["env"] != "Env. a" or "+" in r["scenario"]]  # Env. a: combined rows
-    out = [
-        "| Env. | method | Ar | paper Ar | Aav | paper Aav | Atd | paper Atd | Ar session 7 |",
-        "|---|---|---|---|---|---|---|---|---|",
-    ]
+    headers = ["Env.", "method", "Ar", "paper Ar", "Aav", "paper Aav", "Atd", "paper Atd", "Ar session 7"]
+    out = []
     for env, label in ENV_NAMES.items():
         group = [r for r in rows if r["env"] == env]
         learned = [r for r in group if not r["note"]]
@@ -49,10 +45,19 @@ def markdown(new: dict, old: dict) -> list[str]:
                 aav = f"**{aav}**"
             paper_aav = "-" if r["paper_Aav"] is None else f"{r['paper_Aav']:g}"
             out.append(
-                f"| {label if i == 0 else ''} | {r['method']} | {ar} | {fmt(r['paper_Ar'])} | {aav} | {paper_aav} | "
-                f"{fmt(r['Atd'], 2)} | {fmt(r['paper_Atd'])} | {fmt(prev[key(r)]['Ar'])} |"
+                [
+                    label if i == 0 else "",
+                    r["method"],
+                    ar,
+                    fmt(r["paper_Ar"]),
+                    aav,
+                    paper_aav,
+                    fmt(r["Atd"], 2),
+                    fmt(r["paper_Atd"]),
+                    fmt(prev[key(r)]["Ar"]),
+                ]
             )
-    return out
+    return markdown(headers, out)
 
 
 def changes(new: dict, old: dict) -> list[str]:
@@ -70,4 +75,4 @@ def changes(new: dict, old: dict) -> list[str]:
 
 if __name__ == "__main__":
     new, old = (json.load(open(f)) for f in sys.argv[1:3])
-    print("\n".join(markdown(new, old) + [""] + changes(new, old)))
+    print("\n".join([table(new, old), ""] + changes(new, old)))
