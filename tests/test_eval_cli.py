@@ -2,6 +2,7 @@
 
 import argparse
 import json
+import math
 
 import pytest
 
@@ -134,6 +135,14 @@ def test_reproduce_marks_missing_models_and_runs_what_is_there(tmp_path, capsys)
     for name in ("table2.md", "table2.csv", "curves_comb1.png", "circle2_trajectories.png"):
         assert (out / name).stat().st_size > 100
     assert not (out / "curves_comb2.png").exists()
+
+
+def test_table_ar_cell_carries_the_95_percent_half_width_when_there_is_one():
+    from lognav.eval.reproduce import ar_cell
+
+    assert ar_cell(0.959, 0.008) == "0.959 ± 0.016"
+    assert ar_cell(0.5, None) == ar_cell(0.5, math.nan) == "0.500"  # one episode, or a table2.json before it
+    assert ar_cell(None, None) == "-"
 
 
 def test_reproduce_table_does_not_depend_on_the_number_of_worker_processes(tmp_path):

@@ -6,8 +6,17 @@ import math
 import numpy as np
 import pytest
 from conftest import make_world
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from lognav.eval.metrics import METRIC_KEYS, EpisodeRecord, aggregate, jsonable, min_pairwise_gap
+from lognav.eval.metrics import (
+    METRIC_KEYS,
+    EpisodeRecord,
+    aggregate,
+    ar_standard_error,
+    jsonable,
+    min_pairwise_gap,
+)
 from lognav.eval.runner import evaluate, run_episode
 from lognav.sim.constants import HIT_PEDESTRIAN, HIT_ROBOT, HIT_STATIC, ROBOT_RADIUS
 
@@ -39,7 +48,8 @@ def test_aggregate_of_a_mixed_hand_made_set():
     assert set(m) == set(METRIC_KEYS)
     assert m["n_robot_episodes"] == 6 and m["n_episodes"] == 2 and m["n_arrived"] == 3
     assert m["Ar"] == pytest.approx(3 / 6)
-    assert m["Ar_se"] == pytest.approx(math.sqrt(0.25 / 6))
+    # episodes as clusters: residuals 1 - 1.5 and 2 - 1.5, so sqrt(2 * 0.5) / 6 (the binomial gives 0.204)
+    assert m["Ar_se"] == pytest.approx(1 / 6)
     assert m["n_robot_steps"] == 165
     assert m["Aav"] == pytest.approx(7.5 / 165)
     assert m["Atd"] == pytest.approx((2 + 4 + 6) / 3)  # the collided and timed-out paths do not count
@@ -53,6 +63,36 @@ def test_aggregate_of_a_mixed_hand_made_set():
         -0.05
     )
     assert m["min_clearance_mean"] == pytest.approx(0.2) and m["min_clearance_min"] == pytest.approx(0.1)
+
+
+episodes = st.lists(st.tuples(st.integers(1, 20), st.floats(0, 1)), min_size=2, max_size=40).map(
+    lambda es: ([round(n * f) for n, f in es], [n for n, _ in es])
+)
+
+
+@settings(max_examples=200, deadline=None)
+@given(episodes, st.randoms(use_true_random=False))
+def test_ar_standard_error_ignores_episode_order_and_is_zero_for_equal_rates(eps, rnd):
+    ok, n = eps
+    se = ar_standard_error(ok, n)
+    assert se >= 0
+    order = list(range(len(ok)))
+    rnd.shuffle(order)
+    assert ar_standard_error([ok[i] for i in order], [n[i] for i in order]) == pytest.approx(se, abs=1e-12)
+    assert ar_standard_error([2 * k for k in n], [4 * k for k in n]) == pytest.approx(0.0, abs=1e-12)
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.booleans(), min_size=2, max_size=60))
+def test_ar_standard_error_with_one_robot_per_episode_is_binomial(outcomes):
+    e, p = len(outcomes), sum(outcomes) / len(outcomes)
+    se = ar_standard_error([int(o) for o in outcomes], [1] * e)
+    assert se == pytest.approx(math.sqrt(p * (1 - p) / (e - 1)), abs=1e-12)
+
+
+def test_ar_standard_error_needs_two_episodes():
+    assert math.isnan(ar_standard_error([3], [4]))
+    assert math.isnan(ar_standard_error([], []))
 
 
 def test_rates_add_up_and_pedestrian_hits_count():

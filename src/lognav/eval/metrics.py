@@ -15,7 +15,11 @@ e.g. "Env. a" = env_a_crowd + env_a_narrow) into the reported figures, each with
                      episode (m; negative = overlap at contact); mean and min over episodes   n: n_episodes
   min_clearance_*    per episode the smallest robot-to-static-obstacle gap (centre distance - radius);
                      mean and min over episodes                                               n: n_episodes
-A mean over nothing is NaN (None in JSON) with its count 0. `Ar_se` is the binomial standard error of Ar.
+A mean over nothing is NaN (None in JSON) with its count 0. `Ar_se` is the standard error of Ar with the
+episode as the sampling unit (`ar_standard_error`): the robots of one episode share their world and meet
+each other, so they are not independent draws, and the binomial sqrt(Ar (1 - Ar) / n_robot_episodes)
+understates the error. Ar +- 1.96 Ar_se is a 95 % interval
+for the evaluation's noise over episodes; it says nothing of the spread between training seeds.
 """
 
 from __future__ import annotations
@@ -159,6 +163,23 @@ def _mean(values) -> float:
     return float(v.mean()) if v.size else math.nan
 
 
+def ar_standard_error(ok_per_episode, robots_per_episode) -> float:
+    """Standard error of the pooled rate sum(ok) / sum(n) with episodes as independent clusters.
+
+    `(E,)` arrivals and `(E,)` robot counts per episode. The ratio estimator's linearised (sandwich)
+    variance: E / (E - 1) * sum((ok_e - Ar n_e)^2) / (sum n_e)^2. With one robot per episode it is the
+    binomial error with E - 1 in place of E; it is 0 when every episode has the same rate; NaN for fewer
+    than two episodes.
+    """
+    ok = np.asarray(ok_per_episode, dtype=np.float64)
+    n = np.asarray(robots_per_episode, dtype=np.float64)
+    e, total = ok.size, n.sum()
+    if e < 2 or total <= 0:
+        return math.nan
+    resid = ok - (ok.sum() / total) * n
+    return float(math.sqrt(e / (e - 1) * float((resid**2).sum())) / total)
+
+
 def aggregate(records: list[EpisodeRecord]) -> dict:
     """The metrics of the module docstring over all robot-episodes of `records` (keys: `METRIC_KEYS`)."""
     if not records:
@@ -178,7 +199,9 @@ def aggregate(records: list[EpisodeRecord]) -> dict:
     seps, clears = seps[np.isfinite(seps)], clears[np.isfinite(clears)]
     return {
         "Ar": ar,
-        "Ar_se": math.sqrt(ar * (1 - ar) / n) if n else math.nan,
+        "Ar_se": ar_standard_error(
+            [int((r.arrived & ~r.collided).sum()) for r in records], [r.n for r in records]
+        ),
         "Aav": float(w_sum.sum() / n_steps) if n_steps else math.nan,
         "Atd": _mean(path[ok]),
         "collision": float(collided.mean()) if n else math.nan,

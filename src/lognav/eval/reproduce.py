@@ -12,6 +12,7 @@ from each model's CSV log (`models/<method>-<combo>.csv`: epoch, EpRet, ReachRat
 from __future__ import annotations
 
 import csv
+import math
 import time
 from pathlib import Path
 
@@ -24,7 +25,7 @@ TABLE_HEADERS = [
     "Env.",
     "scenario",
     "method",
-    "Ar",
+    "Ar (± 95 % over episodes)",
     "Aav",
     "Atd",
     "paper Ar",
@@ -124,11 +125,19 @@ def _table_row(env, scenario, method_label, m, paper, note) -> dict:
     for k in ("Ar", "Aav", "Atd"):
         row[k] = None if m is None else m[k]
         row[f"paper_{k}"] = None if paper is None else paper[k]
+    row["Ar_se"] = None if m is None else m["Ar_se"]
     for k in ("collision_static", "collision_robot", "collision_pedestrian", "timeout", "time_to_goal"):
         row[k] = None if m is None else m[k]
     for k in ("n_episodes", "n_robot_episodes", "n_robot_steps", "n_arrived"):
         row[k] = None if m is None else m[k]
     return row
+
+
+def ar_cell(ar, se) -> str:
+    """`0.959 ± 0.016`: Ar and the half-width of its 95 % interval over episodes (1.96 Ar_se), or Ar alone."""
+    if ar is None or se is None or not math.isfinite(se):
+        return fmt(ar)
+    return f"{fmt(ar)} ± {fmt(1.96 * se)}"
 
 
 def table_cells(r: dict) -> list[str]:
@@ -142,7 +151,7 @@ def table_cells(r: dict) -> list[str]:
         r["env"],
         r["scenario"],
         r["method"],
-        fmt(r["Ar"]),
+        ar_cell(r["Ar"], r.get("Ar_se")),
         fmt(r["Aav"]),
         fmt(r["Atd"]),
         fmt(r["paper_Ar"]),
@@ -289,7 +298,9 @@ def reproduce(
         f"the paper used 50",
         "",
         "Comb2 models on Env. a (env_a_crowd, env_a_narrow, pooled), Comb1 models on Env. b-e. "
-        "Ar over robot-episodes; Aav (rad/s) over robot-steps of robots still going; Atd (m) over arrived robots. "
+        "Ar over robot-episodes, with the half-width of its 95 % interval over episodes (1.96 standard errors, "
+        "episodes as the unit: the evaluation's noise, not the spread between training seeds); "
+        "Aav (rad/s) over robot-steps of robots still going; Atd (m) over arrived robots. "
         "The paper's numbers are for Env. a pooled.",
         "",
         markdown(TABLE_HEADERS, [table_cells(r) for r in rows]),
