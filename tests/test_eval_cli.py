@@ -138,7 +138,7 @@ def test_reproduce_marks_missing_models_and_runs_what_is_there(tmp_path, capsys)
 
 
 def test_table_ar_cell_carries_the_95_percent_half_width_when_there_is_one():
-    from lognav.eval.reproduce import ar_cell
+    from lognav.eval.report import ar_cell
 
     assert ar_cell(0.959, 0.008) == "0.959 ± 0.016"
     assert ar_cell(0.5, None) == ar_cell(0.5, math.nan) == "0.500"  # one episode, or a table2.json before it

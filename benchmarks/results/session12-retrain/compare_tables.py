@@ -9,8 +9,7 @@ Ar old -> new, collision and timeout rates old -> new. LABEL names OLD's column 
 import json
 import sys
 
-from lognav.eval.report import fmt, markdown
-from lognav.eval.reproduce import ar_cell
+from lognav.eval.report import ar_cell, fmt, markdown
 
 ENV_NAMES = {
     "Env. a": "a (crowd + narrow, Comb2)",

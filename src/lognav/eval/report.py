@@ -24,6 +24,13 @@ def fmt(x, digits: int = 3) -> str:
     return f"{x:.{digits}f}"
 
 
+def ar_cell(ar, se) -> str:
+    """`0.959 ± 0.016`: Ar and the half-width of its 95 % interval over episodes (1.96 Ar_se), or Ar alone."""
+    if ar is None or se is None or not math.isfinite(se):
+        return fmt(ar)
+    return f"{fmt(ar)} ± {fmt(1.96 * se)}"
+
+
 def markdown(headers: list[str], rows: list[list[str]]) -> str:
     """A GitHub Markdown table."""
     lines = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
@@ -33,7 +40,7 @@ def markdown(headers: list[str], rows: list[list[str]]) -> str:
 
 EVAL_HEADERS = [
     "scenario",
-    "Ar",
+    "Ar (± 95 %)",
     "Aav",
     "Atd",
     "coll. static",
@@ -53,7 +60,7 @@ EVAL_HEADERS = [
 def eval_row(name: str, m: dict) -> list[str]:
     return [
         name,
-        fmt(m["Ar"]),
+        ar_cell(m["Ar"], m.get("Ar_se")),
         fmt(m["Aav"]),
         fmt(m["Atd"]),
         fmt(m["collision_static"]),
@@ -76,7 +83,8 @@ def eval_markdown(
     """The `lognav eval` table: one row per scenario."""
     head = (
         f"**{controller}**: {episodes} episodes per scenario, seeds {seed}..{seed + episodes - 1}. "
-        "Ar, collision and timeout rates over robot-episodes; Aav (rad/s) over robot-steps; Atd (m) and "
+        "Ar, collision and timeout rates over robot-episodes (Ar ± the half-width of its 95 % interval, "
+        "episodes as the unit); Aav (rad/s) over robot-steps; Atd (m) and "
         "time to goal over arrived robots."
     )
     table = markdown(EVAL_HEADERS, [eval_row(s, m) for s, m in metrics.items()])

@@ -12,13 +12,12 @@ from each model's CSV log (`models/<method>-<combo>.csv`: epoch, EpRet, ReachRat
 from __future__ import annotations
 
 import csv
-import math
 import time
 from pathlib import Path
 
 from lognav.eval.metrics import aggregate
 from lognav.eval.paper import ENVS, METHOD_LABELS, METHODS, paper_numbers
-from lognav.eval.report import PRIVILEGED_NOTE, fmt, markdown, write_csv, write_json
+from lognav.eval.report import PRIVILEGED_NOTE, ar_cell, fmt, markdown, write_csv, write_json
 
 COMBOS = ("comb1", "comb2")
 TABLE_HEADERS = [
@@ -131,13 +130,6 @@ def _table_row(env, scenario, method_label, m, paper, note) -> dict:
     for k in ("n_episodes", "n_robot_episodes", "n_robot_steps", "n_arrived"):
         row[k] = None if m is None else m[k]
     return row
-
-
-def ar_cell(ar, se) -> str:
-    """`0.959 ± 0.016`: Ar and the half-width of its 95 % interval over episodes (1.96 Ar_se), or Ar alone."""
-    if ar is None or se is None or not math.isfinite(se):
-        return fmt(ar)
-    return f"{fmt(ar)} ± {fmt(1.96 * se)}"
 
 
 def table_cells(r: dict) -> list[str]:
