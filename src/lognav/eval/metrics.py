@@ -17,9 +17,9 @@ e.g. "Env. a" = env_a_crowd + env_a_narrow) into the reported figures, each with
                      mean and min over episodes                                               n: n_episodes
 A mean over nothing is NaN (None in JSON) with its count 0. `Ar_se` is the standard error of Ar with the
 episode as the sampling unit (`ar_standard_error`): the robots of one episode share their world and meet
-each other, so they are not independent draws, and the binomial sqrt(Ar (1 - Ar) / n_robot_episodes)
-understates the error. Ar +- 1.96 Ar_se is a 95 % interval
-for the evaluation's noise over episodes; it says nothing of the spread between training seeds.
+each other, so they are not independent draws: over session 13's Table II rows this error is 0.95-3.07x the
+binomial sqrt(Ar (1 - Ar) / n_robot_episodes) (median 1.44, most in the circles). Ar +- 1.96 Ar_se is a
+95 % interval for the evaluation's noise over episodes; it says nothing of the spread between training seeds.
 """
 
 from __future__ import annotations
