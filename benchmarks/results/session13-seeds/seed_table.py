@@ -11,7 +11,8 @@ difference is the step's effect on that seed.
 
 Usage: python seed_table.py TABLE2_JSON
 Prints, per environment and method, Ar and Aav as mean and sample sd over the seeds with the three values,
-then the b-e mean of Ar per seed, then the step's paired effect per method, and writes `seed_spread.png`
+then the b-e mean of Ar per seed, then the step's paired effect per method and each method's b-e mean under
+both recipes (this CPU), and writes `seed_spread.png`
 (each seed a dot, the paper's log map a dash).
 """
 
@@ -176,6 +177,23 @@ def main() -> None:
         mean = f"{statistics.mean(d for _, d in diffs):+.3f}" if diffs else "-"
         rows.append([METHOD_LABELS[m], cells or "-", mean])
     print(markdown(["method", "step's paired effect on the b-e mean Ar, per seed", "mean"], rows))
+    print()
+    rows = []
+    for m, rs in runs.items():
+        with_step = [statistics.mean(r[sc]["Ar"] for sc in ENVS) for r in rs]
+        without = [
+            statistics.mean(json.loads((d / "eval_50ep.json").read_text())[sc]["Ar"] for sc in ENVS)
+            for d in NO_STEP[m]
+            if d is not None and (d / "eval_50ep.json").is_file()
+        ]
+        rows.append(
+            [
+                METHOD_LABELS[m],
+                f"{fmt(statistics.mean(with_step))} ({len(with_step)} seeds)",
+                f"{fmt(statistics.mean(without))} ({len(without)} seeds)",
+            ]
+        )
+    print(markdown(["method", "b-e mean Ar with the step", "without the step"], rows))
     plot(runs, HERE / "seed_spread.png")
 
 
