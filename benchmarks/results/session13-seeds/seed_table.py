@@ -12,25 +12,24 @@ difference is the step's effect on that seed.
 Usage: python seed_table.py TABLE2_JSON
 Prints, per environment and method, Ar and Aav as mean and sample sd over the seeds with the three values,
 then the b-e mean of Ar per seed, then the step's paired effect per method and each method's b-e mean under
-both recipes (this CPU), and writes `seed_spread.png`
-(each seed a dot, the paper's log map a dash).
+both recipes (this CPU), and writes `seed_spread.png` (each seed a dot, the paper's log map a dash).
 """
 
+import csv
 import json
 import statistics
 import sys
 from pathlib import Path
 
+from lognav.eval.paper import ENVS as PAPER_ENVS
+from lognav.eval.paper import METHOD_LABELS as PAPER_LABELS
+from lognav.eval.paper import TABLE_II
 from lognav.eval.report import fmt, markdown
+from lognav.train.trainer import LOG_FIELDS
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE.parent
-METHOD_LABELS = {
-    "logmap": "logarithmic map",
-    "gridmap": "map-based",
-    "sensor": "sensor-level",
-    "angular": "angular map",
-}
+METHOD_LABELS = {m: PAPER_LABELS[m] for m in ("logmap", "gridmap", "sensor", "angular")}  # table order
 SEEDS_1_2 = {  # seeds 1 and 2 of each method's recipe: eval_50ep.json
     "logmap": [RESULTS / "session11-trials/lrstep60-s1", RESULTS / "session11-trials/lrstep60-s2"],
     "gridmap": [RESULTS / "session12-retrain/gridmap-step-s1", RESULTS / "session12-retrain/gridmap-step-s2"],
@@ -58,9 +57,9 @@ WITH_STEP_LOGS = {  # the stepped run's training log, per seed 0 / 1 / 2
     "angular": [RESULTS.parent.parent / "models/angular-comb1.csv"]
     + [HERE / f"angular-s{i}/log.csv" for i in (1, 2)],
 }
-TIMING = {"samples_per_s", "wall_time", "t_collect", "t_update", "t_eval", "t_sim", "t_encode", "t_inference"}
-ENVS = {"circle1": "b", "circle2": "c", "cross": "d", "corridor": "e"}
-PAPER_LOGMAP_AR = {"circle1": 0.913, "circle2": 0.808, "cross": 0.940, "corridor": 0.860}
+TIMING = {k for k in LOG_FIELDS if k.startswith("t_")} | {"samples_per_s", "wall_time"}
+ENVS = {PAPER_ENVS[e]["scenarios"][0]: e for e in "bcde"}  # scenario -> Table II environment
+PAPER_LOGMAP_AR = {sc: TABLE_II[e]["logmap"][0] for sc, e in ENVS.items()}
 
 
 def seeds(table2: dict, method: str) -> list[dict]:
@@ -73,11 +72,23 @@ def seeds(table2: dict, method: str) -> list[dict]:
     return out
 
 
+def be_mean(result: dict) -> float:
+    """Mean Ar over Env. b-e of one run's `{scenario: {"Ar", ...}}`."""
+    return statistics.mean(result[sc]["Ar"] for sc in ENVS)
+
+
+def no_step_runs(method: str) -> list[tuple[int, Path, dict]]:
+    """`[(seed, run folder, eval_50ep.json)]` of the method's runs without the step that exist."""
+    return [
+        (seed, d, json.loads((d / "eval_50ep.json").read_text()))
+        for seed, d in enumerate(NO_STEP[method])
+        if d is not None and (d / "eval_50ep.json").is_file()
+    ]
+
+
 def first_difference(log_a: Path, log_b: Path) -> int | None:
     """The first epoch at which two training logs differ in a non-timing column both have (None: equal
     throughout; logs before session 10 lack `bound`)."""
-    import csv
-
     with open(log_a, newline="") as fa, open(log_b, newline="") as fb:
         for ra, rb in zip(csv.DictReader(fa), csv.DictReader(fb), strict=False):
             if any(ra[k] != rb[k] for k in ra.keys() & rb.keys() if k not in TIMING):
@@ -157,43 +168,32 @@ def main() -> None:
     print()
     rows = []
     for m, rs in runs.items():
-        per_seed = [statistics.mean(r[sc]["Ar"] for sc in ENVS) for r in rs]
+        per_seed = [be_mean(r) for r in rs]
         rows.append([METHOD_LABELS[m], " / ".join(fmt(v) for v in per_seed), mean_sd(per_seed)])
     print(markdown(["method", "b-e mean Ar, seeds 0 / 1 / 2", "mean ± sd"], rows))
     print()
-    rows = []
+    paired, recipes = [], []
     for m, rs in runs.items():
+        base = no_step_runs(m)
         diffs = []
-        for seed, d in enumerate(NO_STEP[m]):
-            f = None if d is None else d / "eval_50ep.json"
-            if f is None or not f.is_file():
-                continue
-            base = json.loads(f.read_text())
+        for seed, d, ev in base:
             split = first_difference(WITH_STEP_LOGS[m][seed], d / "log.csv")
             if split != 61:
                 raise SystemExit(f"{m} seed {seed}: the pair's logs first differ at epoch {split}, not 61")
-            diffs.append((seed, statistics.mean(rs[seed][sc]["Ar"] - base[sc]["Ar"] for sc in ENVS)))
+            diffs.append((seed, be_mean(rs[seed]) - be_mean(ev)))
         cells = " / ".join(f"s{seed} {d:+.3f}" for seed, d in diffs)
         mean = f"{statistics.mean(d for _, d in diffs):+.3f}" if diffs else "-"
-        rows.append([METHOD_LABELS[m], cells or "-", mean])
-    print(markdown(["method", "step's paired effect on the b-e mean Ar, per seed", "mean"], rows))
-    print()
-    rows = []
-    for m, rs in runs.items():
-        with_step = [statistics.mean(r[sc]["Ar"] for sc in ENVS) for r in rs]
-        without = [
-            statistics.mean(json.loads((d / "eval_50ep.json").read_text())[sc]["Ar"] for sc in ENVS)
-            for d in NO_STEP[m]
-            if d is not None and (d / "eval_50ep.json").is_file()
-        ]
-        rows.append(
+        paired.append([METHOD_LABELS[m], cells or "-", mean])
+        recipes.append(
             [
                 METHOD_LABELS[m],
-                f"{fmt(statistics.mean(with_step))} ({len(with_step)} seeds)",
-                f"{fmt(statistics.mean(without))} ({len(without)} seeds)",
+                f"{fmt(statistics.mean(be_mean(r) for r in rs))} ({len(rs)} seeds)",
+                f"{fmt(statistics.mean(be_mean(ev) for _, _, ev in base))} ({len(base)} seeds)",
             ]
         )
-    print(markdown(["method", "b-e mean Ar with the step", "without the step"], rows))
+    print(markdown(["method", "step's paired effect on the b-e mean Ar, per seed", "mean"], paired))
+    print()
+    print(markdown(["method", "b-e mean Ar with the step", "without the step"], recipes))
     plot(runs, HERE / "seed_spread.png")
 
 

@@ -3,19 +3,26 @@
 The in-training test (`lognav.train.quick_eval.reach_rate`: 10 episodes per scenario, seeds 1,000,000 + i,
 the mean policy) is a pure function of the checkpoint, so re-running it on `RUN/tested/epoch_*.pt`
 reproduces the logged ReachRate and tells which checkpoint a training with other `eval_scenarios` would
-have kept (ties: the later epoch, as the trainer's `>=`).
+have kept (ties: the later epoch, as the trainer's `>=`). Scenarios are pooled over robot-episodes, as
+`reach_rate` does.
 
 Usage:
   python reselect.py probe.json --scenario crowd circle crowd_walls --runs RUN...   # evaluate, cached in probe.json
-  python reselect.py probe.json --choose crowd_walls circle --runs RUN...           # old and new choice per run
+  python reselect.py probe.json --choose crowd_walls circle --runs RUN...           # logged and new choice per run
 """
 
 import argparse
+import csv
 import json
 import time
 from pathlib import Path
 
-ROBOTS = {"crowd": 8, "crowd_walls": 8, "circle": 12, "narrow": 6}  # robots per episode (pooling weights)
+from lognav.scenarios.schema import load_scenario
+
+
+def best_epoch(reach: dict[str, float]) -> str:
+    """The `epoch_NNNN` with the highest reach; ties go to the later epoch (the trainer's `>=`)."""
+    return max(reach, key=lambda e: (round(reach[e], 9), e))
 
 
 def evaluate(cache: Path, scenarios: list[str], runs: list[str]) -> None:
@@ -43,16 +50,21 @@ def evaluate(cache: Path, scenarios: list[str], runs: list[str]) -> None:
 
 
 def choose(cache: Path, scenarios: list[str], runs: list[str]) -> None:
+    """Print per run: the epoch best.pt holds (from the logged test reach) and the one `scenarios` pick."""
     res = json.loads(cache.read_text())
+    robots = {s: load_scenario(s).robots.n_robots for s in scenarios}
     for run in runs:
-        epochs = sorted({k.split("|")[1] for k in res if k.startswith(run + "|")})
-
-        def pooled(e, names, run=run):
-            return sum(res[f"{run}|{e}|{s}"] * ROBOTS[s] for s in names) / sum(ROBOTS[s] for s in names)
-
-        old = max(epochs, key=lambda e: (round(pooled(e, ["crowd", scenarios[-1]]), 9), e))
-        new = max(epochs, key=lambda e: (round(pooled(e, scenarios), 9), e))
-        print(run, old, new)
+        with open(Path(run, "log.csv"), newline="") as f:
+            logged = {
+                f"epoch_{int(r['epoch']):04d}": float(r["ReachRate"])
+                for r in csv.DictReader(f)
+                if r["ReachRate"] not in ("", "nan")
+            }
+        pooled = {
+            e: sum(res[f"{run}|{e}|{s}"] * robots[s] for s in scenarios) / sum(robots.values())
+            for e in logged
+        }
+        print(run, best_epoch(logged), best_epoch(pooled))
 
 
 if __name__ == "__main__":
