@@ -266,6 +266,20 @@ def test_crowd_walls_is_the_crowd_plus_three_wall_pieces():
         assert all(np.all(np.abs(v) < 4.5) for v in w.polygons)
 
 
+def test_crowd_doors_doors_stay_open_and_most_robots_cross():
+    """The session-14 trial crowd: a wall at x = 0 with two 1.2 m doors; obstacles keep 0.7 m off every wall,
+    so both doors are always passable, and random starts and goals put about 60 % of the robots across."""
+    crossing = []
+    for seed in range(20):
+        w = World.from_scenario("crowd_doors", seed=seed)
+        assert w.scenario.n_obstacles == 12
+        door_centres = np.array([[0.0, -2.0], [0.0, 2.0]])
+        # a robot-sized disc fits in each door with room to spare (the door jambs are 0.6 m away)
+        assert np.all(w.layout.clearance(door_centres) >= 0.6 - 1e-9)
+        crossing.append(np.sign(w.poses[:, 0]) != np.sign(w.goals[:, 0]))
+    assert 0.5 <= np.mean(crossing) <= 0.75, np.mean(crossing)  # 0.63 over 200 seeds
+
+
 @pytest.mark.parametrize("case", sorted(BAD))
 def test_bad_files_are_rejected_with_file_field_and_reason(tmp_path, case):
     text, expected = BAD[case]
