@@ -50,3 +50,42 @@ def test_checkpoint_sweep_names_a_run_without_tested_checkpoints(tmp_path):
     (tmp_path / "log.csv").write_text("epoch,ReachRate\n")
     with pytest.raises(SystemExit, match="no epoch_"):
         sweep_mod.sweep(tmp_path, ["real_static"], 1, tmp_path / "out")
+
+
+def test_corridor_failures_zones_and_counts():
+    mod = load_script("corridor_failures")
+    # started in the left room (x < 0): zones of some final positions
+    assert mod.zone([-2.0, 1.2], -3.0) == "mouth"  # beside the opening, behind the wall face
+    assert mod.zone([-2.0, 0.3], -3.0) == "start room"  # in front of the opening itself
+    assert mod.zone([-4.0, 1.2], -3.0) == "start room"
+    assert mod.zone([0.5, 0.1], -3.0) == "corridor"
+    assert mod.zone([2.0, 1.2], -3.0) == "goal room"
+    assert mod.zone([2.0, 1.2], 3.0) == "mouth"  # the same point for a robot from the right room
+    counts = mod.failures("goal-seek", episodes=1, threads=1)
+    assert counts[("all", "")] == 6
+    failed = sum(v for (outcome, _), v in counts.items() if outcome in ("timeout", "collision"))
+    standing = sum(v for (outcome, _), v in counts.items() if outcome == "standing")
+    timeouts = sum(v for (outcome, _), v in counts.items() if outcome == "timeout")
+    assert 0 <= standing <= timeouts <= failed <= 6
+
+
+def test_corridor_width_variants_move_only_the_corridor_walls(tmp_path):
+    import numpy as np
+    import yaml
+
+    from lognav.sim import World
+
+    mod = load_script("corridor_width")
+    base = World.from_scenario("corridor", seed=3)
+    same = tmp_path / "w12.yaml"
+    same.write_text(yaml.safe_dump(mod.corridor_yaml(1.2)))
+    w12 = World.from_scenario(same, seed=3)
+    np.testing.assert_array_equal(w12.walls, base.walls)
+    np.testing.assert_array_equal(w12.poses, base.poses)  # the same episode
+    wide = tmp_path / "w20.yaml"
+    wide.write_text(yaml.safe_dump(mod.corridor_yaml(2.0)))
+    w20 = World.from_scenario(wide, seed=3)
+    moved = np.abs(w20.walls - base.walls) > 0
+    assert moved.sum() == 8 and np.all(np.abs(w20.walls[moved]) == 1.0)  # 8 wall ends, from +-0.6 to +-1.0
+    assert np.all(np.abs(base.walls[moved]) == 0.6)
+    np.testing.assert_array_equal(w20.goals, base.goals)
