@@ -28,7 +28,7 @@ WIDTHS = (1.2, 1.4, 1.6)
 def draws(method: str, width: float) -> list[float]:
     """Ar of seeds 0, 1, 2 of `method`'s Comb1 recipe on the corridor `width` m wide."""
     out = [json.loads((HERE / f"{method}-comb1_w{width:.1f}.json").read_text())["Ar"]]
-    for i, d in zip((1, 2), EVAL_1_2[method]):
+    for i, d in zip((1, 2), EVAL_1_2[method], strict=True):
         if width == 1.2:
             out.append(json.loads((d / "eval_50ep.json").read_text())["corridor"]["Ar"])
         else:

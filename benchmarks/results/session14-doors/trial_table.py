@@ -40,7 +40,11 @@ def main() -> None:
                 + [f"{mean_ar(r, ENVS):.3f}", f"{mean_ar(r, BD):.3f}"]
                 + [f"{r[sc]['timeout']:.2f}" for sc in ("corridor",)]
             )
-    head = ["arm", "seed"] + [f"{sc} ({e})" for sc, e in ENVS.items()] + ["b-e mean", "b-d mean", "corridor timeout"]
+    head = (
+        ["arm", "seed"]
+        + [f"{sc} ({e})" for sc, e in ENVS.items()]
+        + ["b-e mean", "b-d mean", "corridor timeout"]
+    )
     print(markdown(head, rows))
     base, trial = arms["shipped recipe"], arms["crowd_doors"]
     be_base = statistics.mean(mean_ar(r, ENVS) for r in base)
@@ -54,10 +58,14 @@ def main() -> None:
     if be[0] < min(mean_ar(r, ENVS) for r in base):
         print("rule: seed 0 is below every baseline seed on b-e -> stop, not adopted")
     elif len(trial) == 2 and 3 * (be_base + 0.05) - sum(be) > 0.959:
-        print(f"rule: seed 2 would need b-e {3 * (be_base + 0.05) - sum(be):.3f} > 0.959 -> stop, not adopted")
+        print(
+            f"rule: seed 2 would need b-e {3 * (be_base + 0.05) - sum(be):.3f} > 0.959 -> stop, not adopted"
+        )
     elif len(trial) == 3:
         ok = statistics.mean(be) >= be_base + 0.05 and statistics.mean(bd) >= bd_base - 0.02
-        print(f"rule: b-e >= {be_base + 0.05:.3f} and b-d >= {bd_base - 0.02:.3f} -> {'ADOPT' if ok else 'not adopted'}")
+        print(
+            f"rule: b-e >= {be_base + 0.05:.3f} and b-d >= {bd_base - 0.02:.3f} -> {'ADOPT' if ok else 'not adopted'}"
+        )
 
 
 if __name__ == "__main__":
