@@ -40,11 +40,18 @@ def corridor_yaml(width: float) -> dict:
 
 
 def label(policy: str) -> str:
-    return Path(policy).stem
+    """A policy's name in the table and its cache files: `models/x.pt` -> x, `runs/y/best.pt` -> y-best."""
+    p = Path(policy)
+    return f"{p.parent.name}-{p.stem}" if p.stem in ("best", "latest") else p.stem
 
 
 def measure(policies: list[str], widths: list[float], episodes: int, out: Path) -> list[dict]:
     """One row per (policy, width): `{"policy", "width", "Ar", "Ar_se", "timeout", "collision", "Atd"}`."""
+    names = [label(p) for p in policies]
+    if len(set(names)) < len(names):
+        raise SystemExit(
+            f"two policies would share a name (and a cache file): {names}; give them distinct names"
+        )
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for w in widths:

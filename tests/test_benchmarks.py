@@ -89,3 +89,6 @@ def test_corridor_width_variants_move_only_the_corridor_walls(tmp_path):
     assert moved.sum() == 8 and np.all(np.abs(w20.walls[moved]) == 1.0)  # 8 wall ends, from +-0.6 to +-1.0
     assert np.all(np.abs(base.walls[moved]) == 0.6)
     np.testing.assert_array_equal(w20.goals, base.goals)
+    assert mod.label("runs/a/best.pt") == "a-best" and mod.label("models/logmap-comb1.pt") == "logmap-comb1"
+    with pytest.raises(SystemExit, match="share a name"):
+        mod.measure(["runs/a/best.pt", "other/a/best.pt"], [1.2], 1, tmp_path / "out")
