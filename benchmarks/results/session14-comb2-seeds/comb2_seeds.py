@@ -14,12 +14,12 @@ import statistics
 import sys
 from pathlib import Path
 
-from lognav.eval.paper import METHOD_LABELS, TABLE_II
+from lognav.eval.paper import ENVS, METHOD_LABELS, TABLE_II
 from lognav.eval.report import markdown
 
 HERE = Path(__file__).resolve().parent
-HALVES = ("env_a_crowd", "env_a_narrow")
-BE = ("circle1", "circle2", "cross", "corridor")
+HALVES = ENVS["a"]["scenarios"]  # env_a_crowd, env_a_narrow
+BE = tuple(ENVS[e]["scenarios"][0] for e in "bcde")  # circle1, circle2, cross, corridor
 SEED0_BE = {"logmap": HERE.parent / "session12-retrain/logmap-comb2_on_b-e_50ep.json"}  # the shipped model
 
 
@@ -36,9 +36,10 @@ def main(table2_path: str) -> None:
         shipped = {
             r["scenario"]: r for r in table2["rows"] if r["method"] == label and r["scenario"] in HALVES
         }
+        retrains = {d.name.split("-s")[-1]: d for d in sorted(HERE.glob(f"{method}-s*"))}  # seed -> folder
         draws = [(0, shipped)] + [
-            (int(d.name.split("-s")[-1]), json.loads((d / "eval_a_50ep.json").read_text()))
-            for d in sorted(HERE.glob(f"{method}-s*"))
+            (int(seed), json.loads((d / "eval_a_50ep.json").read_text()))
+            for seed, d in retrains.items()
             if (d / "eval_a_50ep.json").exists()
         ]
         for seed, r in draws:
@@ -48,7 +49,7 @@ def main(table2_path: str) -> None:
             rows.append([label, "mean (sd)", f"{statistics.mean(a):.3f} ({statistics.stdev(a):.3f})", "", ""])
         rows.append([label, "paper", f"{TABLE_II['a'][method][0]:.3f}", "", ""])
         be_runs = [("0", SEED0_BE[method])] if method in SEED0_BE else []
-        be_runs += [(d.name.split("-s")[-1], d / "eval_50ep.json") for d in sorted(HERE.glob(f"{method}-s*"))]
+        be_runs += [(seed, d / "eval_50ep.json") for seed, d in retrains.items()]
         for seed, path in be_runs:
             if path.exists():
                 r = json.loads(path.read_text())
