@@ -52,6 +52,7 @@ def test_aggregate_of_a_mixed_hand_made_set():
     assert m["Ar_se"] == pytest.approx(1 / 6)
     assert m["n_robot_steps"] == 165
     assert m["Aav"] == pytest.approx(7.5 / 165)
+    assert m["Aav_arrived"] == pytest.approx((1.0 + 4.0 + 0.0) / (20 + 40 + 60))  # the three "a" robots
     assert m["Atd"] == pytest.approx((2 + 4 + 6) / 3)  # the collided and timed-out paths do not count
     assert m["time_to_goal"] == pytest.approx((2.0 + 4.0 + 6.0) / 3)
     assert m["collision"] == pytest.approx(2 / 6)
@@ -104,6 +105,7 @@ def test_rates_add_up_and_pedestrian_hits_count():
 def test_no_arrival_gives_nan_atd_with_count_zero_and_null_in_json():
     m = aggregate([rec("st", [1.5, 2.5], [12, 50], [0.6, 1.0], [12, 50])])
     assert m["n_arrived"] == 0 and math.isnan(m["Atd"]) and math.isnan(m["time_to_goal"])
+    assert math.isnan(m["Aav_arrived"])
     assert math.isnan(m["min_separation_mean"])  # none recorded (e.g. a one-robot world)
     j = json.loads(json.dumps(jsonable(m)))
     assert j["Atd"] is None and j["time_to_goal"] is None and j["Aav"] == pytest.approx(1.6 / 62)

@@ -7,6 +7,8 @@ e.g. "Env. a" = env_a_crowd + env_a_narrow) into the reported figures, each with
   Ar                 robots that arrived (without collision) / robot-episodes          n: n_robot_episodes
   Aav                mean |w| (rad/s) over robot-steps where the robot was still going  n: n_robot_steps
                      (the applied w, `world.velocities` after a step, for robots active at its start)
+  Aav_arrived        the same over the robot-steps of the robots that arrived only            n: n_arrived
+                     (a robot that stands until the time limit adds steps of w ~ 0 to Aav; not to this)
   Atd                mean path length (m) of the robots that arrived                   n: n_arrived
   collision_*        robots that collided with static / robot / pedestrian / any, / robot-episodes
   timeout            robots still going at the time limit / robot-episodes
@@ -36,6 +38,7 @@ METRIC_KEYS = (
     "Ar",
     "Ar_se",
     "Aav",
+    "Aav_arrived",
     "Atd",
     "collision",
     "collision_static",
@@ -203,6 +206,7 @@ def aggregate(records: list[EpisodeRecord]) -> dict:
             [int((r.arrived & ~r.collided).sum()) for r in records], [r.n for r in records]
         ),
         "Aav": float(w_sum.sum() / n_steps) if n_steps else math.nan,
+        "Aav_arrived": float(w_sum[ok].sum() / alive[ok].sum()) if alive[ok].sum() else math.nan,
         "Atd": _mean(path[ok]),
         "collision": float(collided.mean()) if n else math.nan,
         "collision_static": float((collided & (kind == HIT_STATIC)).mean()) if n else math.nan,

@@ -42,6 +42,7 @@ EVAL_HEADERS = [
     "scenario",
     "Ar (± 95 %)",
     "Aav",
+    "Aav arrived",
     "Atd",
     "coll. static",
     "coll. robot",
@@ -62,6 +63,7 @@ def eval_row(name: str, m: dict) -> list[str]:
         name,
         ar_cell(m["Ar"], m.get("Ar_se")),
         fmt(m["Aav"]),
+        fmt(m["Aav_arrived"]),
         fmt(m["Atd"]),
         fmt(m["collision_static"]),
         fmt(m["collision_robot"]),
@@ -84,7 +86,8 @@ def eval_markdown(
     head = (
         f"**{controller}**: {episodes} episodes per scenario, seeds {seed}..{seed + episodes - 1}. "
         "Ar, collision and timeout rates over robot-episodes (Ar ± the half-width of its 95 % interval, "
-        "episodes as the unit); Aav (rad/s) over robot-steps; Atd (m) and "
+        "episodes as the unit); Aav (rad/s) over robot-steps, Aav arrived over those of the arrived robots; "
+        "Atd (m) and "
         "time to goal over arrived robots."
     )
     table = markdown(EVAL_HEADERS, [eval_row(s, m) for s, m in metrics.items()])

@@ -26,6 +26,7 @@ TABLE_HEADERS = [
     "method",
     "Ar (± 95 % over episodes)",
     "Aav",
+    "Aav arrived",
     "Atd",
     "paper Ar",
     "paper Aav",
@@ -125,6 +126,7 @@ def _table_row(env, scenario, method_label, m, paper, note) -> dict:
         row[k] = None if m is None else m[k]
         row[f"paper_{k}"] = None if paper is None else paper[k]
     row["Ar_se"] = None if m is None else m["Ar_se"]
+    row["Aav_arrived"] = None if m is None else m["Aav_arrived"]
     for k in ("collision_static", "collision_robot", "collision_pedestrian", "timeout", "time_to_goal"):
         row[k] = None if m is None else m[k]
     for k in ("n_episodes", "n_robot_episodes", "n_robot_steps", "n_arrived"):
@@ -145,6 +147,7 @@ def table_cells(r: dict) -> list[str]:
         r["method"],
         ar_cell(r["Ar"], r.get("Ar_se")),
         fmt(r["Aav"]),
+        fmt(r.get("Aav_arrived")),
         fmt(r["Atd"]),
         fmt(r["paper_Ar"]),
         fmt(r["paper_Aav"], 4 if r["paper_Aav"] == 0.5304 else 3),
@@ -292,7 +295,9 @@ def reproduce(
         "Comb2 models on Env. a (env_a_crowd, env_a_narrow, pooled), Comb1 models on Env. b-e. "
         "Ar over robot-episodes, with the half-width of its 95 % interval over episodes (1.96 standard errors, "
         "episodes as the unit: the evaluation's noise, not the spread between training seeds); "
-        "Aav (rad/s) over robot-steps of robots still going; Atd (m) over arrived robots. "
+        "Aav (rad/s) over robot-steps of robots still going, Aav arrived over the robot-steps of the robots "
+        "that arrived (robots standing until the time limit lower Aav, not Aav arrived; the paper gives "
+        "Aav only); Atd (m) over arrived robots. "
         "The paper's numbers are for Env. a pooled.",
         "",
         markdown(TABLE_HEADERS, [table_cells(r) for r in rows]),
