@@ -23,6 +23,7 @@ from lognav.eval.report import markdown, run_eval, write_csv
 from lognav.scenarios.schema import resolve_path
 
 HALF_WIDTH = 0.6  # corridor.yaml: the corridor is |y| <= 0.6 m
+DIGITS = {"w": 1, "s": 2}  # decimals of a variant's value in its file names, per tag
 DEFAULT_POLICIES = [f"models/{m}-comb1.pt" for m in ("logmap", "gridmap", "sensor", "angular")] + ["orca"]
 
 
@@ -45,8 +46,14 @@ def label(policy: str) -> str:
     return f"{p.parent.name}-{p.stem}" if p.stem in ("best", "latest") else p.stem
 
 
-def measure(policies: list[str], widths: list[float], episodes: int, out: Path) -> list[dict]:
-    """One row per (policy, width): `{"policy", "width", "Ar", "Ar_se", "timeout", "collision", "Atd"}`."""
+def measure_variants(
+    policies: list[str], variants: list[tuple[float, dict]], episodes: int, out: Path, tag: str
+) -> list[dict]:
+    """Evaluate each policy on each `(value, scenario dict)`; one row per pair, cached under `out`.
+
+    The scenario is written to `OUT/<name>.yaml`, its result to `OUT/<policy label>_<tag><value>.json`.
+    Rows: `{"policy", "value", "Ar", "Ar_se", "timeout", "collision", "Atd"}`.
+    """
     names = [label(p) for p in policies]
     if len(set(names)) < len(names):
         raise SystemExit(
@@ -54,15 +61,13 @@ def measure(policies: list[str], widths: list[float], episodes: int, out: Path) 
         )
     out.mkdir(parents=True, exist_ok=True)
     rows = []
-    for w in widths:
-        path = out / f"corridor_w{w:.1f}.yaml"
-        path.write_text(yaml.safe_dump(corridor_yaml(w), sort_keys=False, default_flow_style=None))
+    for value, sc in variants:
+        path = out / f"{sc['name']}.yaml"
+        path.write_text(yaml.safe_dump(sc, sort_keys=False, default_flow_style=None))
         for p in policies:
-            cache = out / f"{label(p)}_w{w:.1f}.json"
+            cache = out / f"{label(p)}_{tag}{value:.{DIGITS[tag]}f}.json"
             if not cache.exists():
-                m = run_eval(p, [str(path)], episodes, 0, None, progress=False)["metrics"][
-                    f"corridor_w{w:.1f}"
-                ]
+                m = run_eval(p, [str(path)], episodes, 0, None, progress=False)["metrics"][sc["name"]]
                 tmp = cache.with_suffix(".tmp")
                 tmp.write_text(json.dumps(m))
                 tmp.replace(cache)
@@ -70,14 +75,27 @@ def measure(policies: list[str], widths: list[float], episodes: int, out: Path) 
             rows.append(
                 {
                     "policy": label(p),
-                    "width": w,
+                    "value": value,
                     **{k: m[k] for k in ("Ar", "Ar_se", "timeout", "collision", "Atd")},
                 }
             )
     return rows
 
 
-def plot(rows: list[dict], path: Path) -> None:
+def measure(policies: list[str], widths: list[float], episodes: int, out: Path) -> list[dict]:
+    """One row per (policy, width): `{"policy", "width", "Ar", "Ar_se", "timeout", "collision", "Atd"}`."""
+    rows = measure_variants(policies, [(w, corridor_yaml(w)) for w in widths], episodes, out, "w")
+    return [{"policy": r["policy"], "width": r.pop("value"), **r} for r in rows]
+
+
+def plot(
+    rows: list[dict],
+    path: Path,
+    key: str = "width",
+    reference: float = 2 * HALF_WIDTH,
+    xlabel: str = "corridor width (m); dotted: Env. e as in Table II",
+    title: str = "Env. e: arrive rate against the corridor's width",
+) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -87,19 +105,19 @@ def plot(rows: list[dict], path: Path) -> None:
     for p in dict.fromkeys(r["policy"] for r in rows):
         rs = [r for r in rows if r["policy"] == p]
         ax.errorbar(
-            [r["width"] for r in rs],
+            [r[key] for r in rs],
             [r["Ar"] for r in rs],
             yerr=[1.96 * r["Ar_se"] for r in rs],
             marker="o",
             capsize=3,
             label=p,
         )
-    ax.axvline(2 * HALF_WIDTH, color="grey", ls=":", lw=1)
-    ax.set_xlabel("corridor width (m); dotted: Env. e as in Table II")
+    ax.axvline(reference, color="grey", ls=":", lw=1)
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("Ar (95 % interval over episodes)")
     ax.set_ylim(-0.02, 1.02)
     ax.legend(fontsize=8)
-    ax.set_title("Env. e: arrive rate against the corridor's width")
+    ax.set_title(title)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

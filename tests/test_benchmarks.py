@@ -140,3 +140,25 @@ def test_path_lengths_per_scenario_bounds():
         straight += list(np.hypot(*(w.goals - w.starts[:, :2]).T) - GOAL_TOLERANCE)
     assert corridor.shape == (12,) and np.all(corridor >= np.asarray(straight) - 1e-9)
     assert np.all(np.isfinite(corridor)) and corridor.min() > 3.0
+
+
+def test_narrow_length_variants_scale_only_x(tmp_path):
+    import numpy as np
+    import yaml
+
+    from lognav.sim import World
+
+    mod = load_script("narrow_length")
+    base = World.from_scenario("env_a_narrow", seed=3)
+    same = tmp_path / "s100.yaml"
+    same.write_text(yaml.safe_dump(mod.narrow_yaml(1.0)))
+    s100 = World.from_scenario(same, seed=3)
+    np.testing.assert_array_equal(s100.walls, base.walls)
+    np.testing.assert_array_equal(s100.poses, base.poses)  # the same episode
+    np.testing.assert_array_equal(s100.circles, base.circles)
+    short = tmp_path / "s065.yaml"
+    short.write_text(yaml.safe_dump(mod.narrow_yaml(0.65)))
+    s065 = World.from_scenario(short, seed=3)
+    np.testing.assert_allclose(s065.walls[:, [0, 2]], 0.65 * base.walls[:, [0, 2]])
+    np.testing.assert_array_equal(s065.walls[:, [1, 3]], base.walls[:, [1, 3]])  # the width stays 1.8 m
+    assert s065.n == base.n == 6 and len(s065.circles) + len(s065.polygons) == 3
