@@ -12,9 +12,7 @@ robots (so it is a lower bound), and divides Atd by it:
 - our Atd over our bound (from `results/table2/table2.json`): the detour our policies make.
 On the circles, whose radii the paper gives, the two ratios can be compared directly.
 
-The bound: a visibility graph whose nodes are the start, the goal and a 16-gon around every wall end that
-circumscribes the robot's disc; an edge is kept if the disc fits along it (sampled every 0.02 m); Dijkstra
-from start to goal. Going round the 16-gon instead of the circle adds under 1 cm per corner.
+The bound is `lognav.sim.geodesic.Geodesic` (a visibility graph round the wall ends, exact clearance tests).
 
 Usage: python benchmarks/path_lengths.py [--episodes 50] [--table results/table2/table2.json] [--out DIR]
 Prints a Markdown table (and writes `path_lengths.md` / `.json` under --out).
@@ -23,7 +21,6 @@ Prints a Markdown table (and writes `path_lengths.md` / `.json` under --out).
 from __future__ import annotations
 
 import argparse
-import heapq
 import json
 from pathlib import Path
 
@@ -31,88 +28,19 @@ import numpy as np
 
 from lognav.eval.paper import ENVS, METHOD_LABELS, METHODS, TABLE_II
 from lognav.sim import World
-from lognav.sim.constants import GOAL_TOLERANCE, ROBOT_RADIUS
-from lognav.sim.geometry import points_to_segments_distance
-
-SAMPLE_M = 0.02
-CORNER_DIRECTIONS = 16
-
-
-def disc_fits(a, b, walls: np.ndarray, radius: float) -> bool:
-    """Whether a disc of `radius` m can move straight from `a` `(2,)` to `b` `(2,)` m past `walls` `(W, 4)`."""
-    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
-    if walls.shape[0] == 0:
-        return True
-    n = max(2, int(np.ceil(np.hypot(*(b - a)) / SAMPLE_M)) + 1)
-    pts = a + np.linspace(0.0, 1.0, n)[:, None] * (b - a)
-    return bool(points_to_segments_distance(pts, walls).min() >= radius - 1e-9)
-
-
-def corner_nodes(walls: np.ndarray, radius: float) -> np.ndarray:
-    """`(K, 2)` m: a regular polygon of points around every wall end, circumscribing the circle of `radius`
-    (so the disc fits along each side), kept where the disc can stand."""
-    if walls.shape[0] == 0:
-        return np.zeros((0, 2))
-    ends = np.unique(np.round(walls.reshape(-1, 2), 9), axis=0)
-    ang = np.arange(CORNER_DIRECTIONS) * 2 * np.pi / CORNER_DIRECTIONS
-    ring = (
-        radius / np.cos(np.pi / CORNER_DIRECTIONS) * (1 + 1e-6) * np.stack([np.cos(ang), np.sin(ang)], axis=1)
-    )
-    cand = (ends[:, None, :] + ring[None]).reshape(-1, 2)
-    return cand[points_to_segments_distance(cand, walls) >= radius]
-
-
-class PathBound:
-    """Shortest disc paths (m) among one scenario's walls; the graph between corner nodes is built once."""
-
-    def __init__(self, walls: np.ndarray, radius: float = ROBOT_RADIUS):
-        self.walls = np.asarray(walls, dtype=np.float64).reshape(-1, 4)
-        self.radius = radius
-        self.nodes = corner_nodes(self.walls, radius)
-        k = len(self.nodes)
-        self.dist = np.full((k, k), np.inf)
-        for i in range(k):
-            for j in range(i + 1, k):
-                if disc_fits(self.nodes[i], self.nodes[j], self.walls, radius):
-                    self.dist[i, j] = self.dist[j, i] = np.hypot(*(self.nodes[i] - self.nodes[j]))
-
-    def length(self, start, goal) -> float:
-        """Shortest disc path (m) from `start` `(2,)` to `goal` `(2,)`; inf when there is none."""
-        start, goal = np.asarray(start, dtype=np.float64), np.asarray(goal, dtype=np.float64)
-        if disc_fits(start, goal, self.walls, self.radius):
-            return float(np.hypot(*(goal - start)))
-        k = len(self.nodes)
-        from_start = np.array([self._leg(start, p) for p in self.nodes])
-        to_goal = np.array([self._leg(p, goal) for p in self.nodes])
-        best = np.full(k, np.inf)
-        heap = [(d, i) for i, d in enumerate(from_start) if np.isfinite(d)]
-        heapq.heapify(heap)
-        total = np.inf
-        while heap:
-            d, i = heapq.heappop(heap)
-            if d >= best[i] or d >= total:
-                continue
-            best[i] = d
-            total = min(total, d + to_goal[i])
-            for j in np.flatnonzero(np.isfinite(self.dist[i])):
-                if d + self.dist[i, j] < best[j]:
-                    heapq.heappush(heap, (d + self.dist[i, j], j))
-        return float(total)
-
-    def _leg(self, a, b) -> float:
-        return float(np.hypot(*(b - a))) if disc_fits(a, b, self.walls, self.radius) else np.inf
+from lognav.sim.constants import GOAL_TOLERANCE
+from lognav.sim.geodesic import Geodesic
 
 
 def scenario_bounds(scenario: str, episodes: int) -> np.ndarray:
     """`(episodes * N,)` m: the shortest disc path to within the goal tolerance, per robot and episode."""
     world = World.from_scenario(scenario, seed=0)
-    bound = PathBound(world.walls, world.radius)
+    bound = Geodesic(world.walls, world.radius)
     out = []
     for seed in range(episodes):
         world.reset(seed)
-        for s, g in zip(world.starts[:, :2], world.goals, strict=True):
-            out.append(max(0.0, bound.length(s, g) - GOAL_TOLERANCE))
-    return np.asarray(out)
+        out.append(np.maximum(0.0, bound.distance(world.starts[:, :2], world.goals) - GOAL_TOLERANCE))
+    return np.concatenate(out)
 
 
 def main(argv=None) -> None:

@@ -94,30 +94,6 @@ def test_corridor_width_variants_move_only_the_corridor_walls(tmp_path):
         mod.measure(["runs/a/best.pt", "other/a/best.pt"], [1.2], 1, tmp_path / "out")
 
 
-def test_path_lengths_bound_goes_round_walls_and_through_gaps():
-    import numpy as np
-
-    mod = load_script("path_lengths")
-    r = 0.17
-    assert mod.PathBound(np.zeros((0, 4)), r).length([0, 0], [3, 4]) == pytest.approx(5.0)
-    # a wall along x = 0 with a 1 m gap at |y| < 0.5: from (-2, 3) to (2, 3) through the gap
-    wall = np.array([[0.0, 0.5, 0.0, 6.0], [0.0, -0.5, 0.0, -6.0]])
-    b = mod.PathBound(wall, r)
-    through = b.length([-2.0, 3.0], [2.0, 3.0])
-    # exact: two tangents to the circle of radius r round the wall end (0, 0.5) and the arc between them
-    d = np.hypot(2.0, 2.5)
-    arc = 2 * (np.arctan2(2.5, 2.0) - np.arccos(r / d) + np.pi / 2)  # from tangent point to tangent point
-    exact = 2 * np.sqrt(d**2 - r**2) + r * arc
-    assert exact <= through < exact + 0.01  # the 16-gon adds under 1 cm
-    assert b.length([-2.0, 0.0], [2.0, 0.0]) == pytest.approx(4.0)  # straight through the gap
-    # a gap narrower than the robot's diameter is closed: round the far end (y = 6) instead
-    slit = np.array([[0.0, 0.15, 0.0, 6.0], [0.0, -0.15, 0.0, -6.0]])
-    assert mod.PathBound(slit, r).length([-2.0, 0.0], [2.0, 0.0]) > 2 * np.hypot(2.0, 6.0)
-    # a goal inside a closed box cannot be reached
-    box = np.array([[1, 1, 3, 1], [3, 1, 3, 3], [3, 3, 1, 3], [1, 3, 1, 1]], dtype=float)
-    assert mod.PathBound(box, r).length([-2.0, 0.0], [2.0, 2.0]) == np.inf
-
-
 def test_path_lengths_per_scenario_bounds():
     import numpy as np
 
