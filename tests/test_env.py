@@ -5,6 +5,8 @@ import pytest
 from pettingzoo.test import parallel_api_test
 
 from lognav.envs import paper_reward, parallel_env
+from lognav.envs.reward import GoalDistance
+from lognav.sim import World
 
 
 @pytest.mark.parametrize("scenario", ["cross", "real_pedestrians"])
@@ -74,3 +76,24 @@ def test_encoder_observations_plug_into_the_env(method, shape):
 def test_unknown_method_is_a_clear_error():
     with pytest.raises(ValueError, match="unknown method 'lidar2'.*logmap"):
         parallel_env("cross", method="lidar2")
+
+
+def test_geodesic_goal_distance_pays_for_walking_to_the_opening():
+    w = World.from_scenario("narrow", seed=0)
+    w.poses[0] = [-3.0, 2.5, 0.0]  # left room, behind the wall face beside the channel (x = -2, y > 0.9)
+    w.goals[0] = [3.0, 2.5]  # the same height in the right room: the straight line crosses two walls
+    geo, straight = GoalDistance("geodesic"), GoalDistance("euclidean")
+    d0, e0 = geo(w)[0], straight(w)[0]
+    # down to the channel's corner (-2, 0.9), along it to (2, 0.9) and up again (1 cm off each corner)
+    assert e0 == pytest.approx(6.0) and d0 == pytest.approx(4.0 + 2 * np.hypot(1.0, 1.6), abs=0.03)
+    w.poses[0, 1] = 2.0  # 0.5 m down the wall face, towards the channel's mouth
+    d1, e1 = geo(w)[0], straight(w)[0]
+    assert e1 > e0 and d1 < d0  # the paper's progress term charges for the step, the geodesic one pays
+    assert paper_reward([d0], [d1], [False], [False])[0] > 0 > paper_reward([e0], [e1], [False], [False])[0]
+
+
+def test_geodesic_goal_distance_is_the_straight_line_in_an_open_room():
+    w = World.from_scenario("crowd_walls", seed=2)  # boundary walls only: the wall pieces are obstacles
+    np.testing.assert_allclose(GoalDistance("geodesic")(w), w.goal_distances())
+    with pytest.raises(ValueError, match="euclidean"):
+        GoalDistance("manhattan")

@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from lognav.sim import World
-from lognav.sim.geodesic import Geodesic, segments_distance
+from lognav.sim.geodesic import Geodesic, min_wall_distance, segments_distance
 
 R = 0.17
 GAP_WALL = np.array([[0.0, 0.5, 0.0, 6.0], [0.0, -0.5, 0.0, -6.0]])  # x = 0, a 1 m gap at |y| < 0.5
@@ -81,3 +81,14 @@ def test_geodesic_is_a_metric_bounded_below_by_the_straight_line(x1, y1, x2, y2,
     assert np.all(np.isfinite(d))
     assert d[0] >= np.hypot(gx - x1, gy - y1) - 1e-9
     assert abs(d[0] - d[1]) <= np.hypot(x2 - x1, y2 - y1) + 0.02
+
+
+coord = st.floats(-3.0, 3.0)
+
+
+@settings(max_examples=80, deadline=None, derandomize=True)
+@given(st.lists(st.tuples(coord, coord, coord, coord), min_size=1, max_size=6), coord, coord, coord, coord)
+def test_compiled_wall_distance_equals_the_numpy_one(walls, ax, ay, bx, by):
+    w = np.asarray(walls, dtype=np.float64)
+    a, b = np.array([[ax, ay]]), np.array([[bx, by]])
+    np.testing.assert_allclose(min_wall_distance(a, b, w), segments_distance(a, b, w).min(axis=1), atol=1e-12)

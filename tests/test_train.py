@@ -471,3 +471,17 @@ def test_resuming_a_log_with_older_columns_keeps_them(tmp_path):
     lines = list(csv.reader(open(path)))
     assert lines[0] == old and all(len(line) == len(old) for line in lines)
     assert [int(r["epoch"]) for r in csv.DictReader(open(path))] == [1, 2]
+
+
+def test_geodesic_progress_option_trains_and_is_validated(tmp_path):
+    cfg = {**TINY, "scenarios": [{"scenario": "real_corridor", "worlds": 1}], "epochs": 1, "pretrain": None}
+    logs = {}
+    for kind in ("euclidean", "geodesic"):
+        run = tmp_path / kind
+        Trainer(validate_config({"name": kind, **cfg, "progress_distance": kind}), run).train(progress=False)
+        with open(run / "log.csv", newline="") as f:
+            logs[kind] = list(csv.DictReader(f))[0]
+    assert logs["geodesic"]["epoch"] == logs["euclidean"]["epoch"] == "1"
+    assert load_config(tmp_path / "geodesic" / "config.yaml").progress_distance == "geodesic"
+    with pytest.raises(ConfigError, match="progress_distance"):
+        validate_config({"name": "x", **cfg, "progress_distance": "manhattan"})

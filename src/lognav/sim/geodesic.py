@@ -4,8 +4,8 @@
 keeps clear of every wall" for many (p, g) pairs. Nodes are a regular 16-gon round every wall end that
 circumscribes the disc (so the disc fits along each side; going round the 16-gon instead of the circle adds
 under 1 cm per corner); an edge p-q exists when the segment stays more than `radius` from every wall
-(exactly, by segment-to-segment distance; with `radius = 0` it must not touch a wall, and the 16-gon has a
-1 cm radius). Random obstacles are not walls and are ignored. Units: metres.
+(exactly, by segment-to-segment distance, compiled with Numba; with `radius = 0` it must not touch a wall,
+and the 16-gon has a 1 cm radius). Random obstacles are not walls and are ignored. Units: metres.
 
 Used by the trainer's optional geodesic progress reward (config `progress: geodesic`) and by
 `benchmarks/path_lengths.py` (the shortest path each test scenario allows).
@@ -16,6 +16,7 @@ from __future__ import annotations
 import heapq
 
 import numpy as np
+from numba import njit
 
 CORNER_SIDES = 16
 POINT_CORNER_M = 0.01  # the 16-gon's inner radius round a wall end when radius = 0
@@ -48,6 +49,40 @@ def segments_distance(a, b, walls) -> np.ndarray:
     return np.where(crossing, 0.0, dist)
 
 
+@njit(cache=True)
+def _point_segment(px, py, x0, y0, x1, y1):
+    ex, ey = x1 - x0, y1 - y0
+    ee = max(ex * ex + ey * ey, 1e-300)
+    u = min(1.0, max(0.0, ((px - x0) * ex + (py - y0) * ey) / ee))
+    dx, dy = px - (x0 + u * ex), py - (y0 + u * ey)
+    return np.sqrt(dx * dx + dy * dy)
+
+
+@njit(cache=True)
+def min_wall_distance(a, b, walls):
+    """`(P,)` m: the smallest `segments_distance` of each segment a[i]-b[i] to any wall (compiled)."""
+    out = np.empty(a.shape[0])
+    for i in range(a.shape[0]):
+        ax, ay, bx, by = a[i, 0], a[i, 1], b[i, 0], b[i, 1]
+        best = np.inf
+        for j in range(walls.shape[0]):
+            cx, cy, dx, dy = walls[j, 0], walls[j, 1], walls[j, 2], walls[j, 3]
+            d1 = (dx - cx) * (ay - cy) - (dy - cy) * (ax - cx)
+            d2 = (dx - cx) * (by - cy) - (dy - cy) * (bx - cx)
+            d3 = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+            d4 = (bx - ax) * (dy - ay) - (by - ay) * (dx - ax)
+            if d1 * d2 < 0 and d3 * d4 < 0:
+                best = 0.0
+                break
+            d = min(
+                min(_point_segment(ax, ay, cx, cy, dx, dy), _point_segment(bx, by, cx, cy, dx, dy)),
+                min(_point_segment(cx, cy, ax, ay, bx, by), _point_segment(dx, dy, ax, ay, bx, by)),
+            )
+            best = min(best, d)
+        out[i] = best
+    return out
+
+
 class Geodesic:
     """Shortest disc paths among `walls` `(W, 4)` m for a disc of `radius` m; the node graph is built once."""
 
@@ -75,7 +110,7 @@ class Geodesic:
             x0, y0, x1, y1 = bounds
             inside = (cand[:, 0] >= x0) & (cand[:, 0] <= x1) & (cand[:, 1] >= y0) & (cand[:, 1] <= y1)
             cand = cand[inside]
-        clear = segments_distance(cand, cand, self.walls).min(axis=1)
+        clear = min_wall_distance(cand, cand, self.walls)
         return cand[clear > self._min_gap()]
 
     def _min_gap(self) -> float:
@@ -86,7 +121,8 @@ class Geodesic:
         a = np.asarray(a, dtype=np.float64).reshape(-1, 2)
         if self.walls.shape[0] == 0:
             return np.ones(a.shape[0], dtype=bool)
-        return segments_distance(a, b, self.walls).min(axis=1) > self._min_gap()
+        b = np.ascontiguousarray(np.broadcast_to(np.asarray(b, dtype=np.float64), a.shape))
+        return min_wall_distance(np.ascontiguousarray(a), b, self.walls) > self._min_gap()
 
     def to_goal(self, goal) -> np.ndarray:
         """`(K,)` m: the shortest path from every node to `goal` `(2,)` (inf where none): one Dijkstra."""
@@ -129,8 +165,9 @@ class Geodesic:
             return out
         if tables is None:
             tables = np.stack([self.to_goal(gi) for gi in g])
-        for i in np.flatnonzero(blocked):
-            seen = self.visible(np.broadcast_to(p[i], (k, 2)), self.nodes)
-            legs = np.hypot(*(self.nodes - p[i]).T) + tables[i]
-            out[i] = legs[seen].min() if seen.any() else np.inf
+        bi = np.flatnonzero(blocked)
+        starts = np.repeat(p[bi], k, axis=0)  # (B * K, 2): every blocked point against every node
+        seen = self.visible(starts, np.tile(self.nodes, (bi.size, 1))).reshape(bi.size, k)
+        legs = np.hypot(*(starts - np.tile(self.nodes, (bi.size, 1))).T).reshape(bi.size, k) + tables[bi]
+        out[bi] = np.where(seen, legs, np.inf).min(axis=1)
         return out

@@ -128,6 +128,11 @@ class TrainConfig(_Strict):
     reward_scale: float = Field(
         default=0.01, gt=0, description="ours: rewards x0.01 for learning (logs unscaled)"
     )
+    progress_distance: Literal["euclidean", "geodesic"] = Field(
+        default="euclidean",
+        description="distance to the goal in the progress reward: 'euclidean' (the paper's) or 'geodesic' "
+        "(ours, session 15 trial: the shortest path round the walls, lognav.envs.reward.GoalDistance)",
+    )
     log_std_init: float = Field(default=-0.5, description="ours: initial std 0.61 in raw-action units")
     channels: list[int] = Field(
         default=[16, 32, 64], min_length=3, max_length=3, description="map conv widths"

@@ -28,7 +28,7 @@ import torch
 from torch import nn
 from tqdm import tqdm
 
-from lognav.envs.reward import paper_reward
+from lognav.envs.reward import GoalDistance, paper_reward
 from lognav.policy.actions import from_command
 from lognav.policy.networks import MAP_METHODS
 from lognav.sensing import ObservationBuilder, from_codes, to_codes
@@ -49,6 +49,7 @@ def collect_demonstrations(
     seed: int = 0,
     progress: bool = True,
     frame_stride: int = 1,
+    progress_distance: str = "euclidean",
 ) -> dict:
     """ORCA demonstrations encoded for `method`, until at least `n_samples` kept robot-steps.
 
@@ -56,7 +57,8 @@ def collect_demonstrations(
     Returns ``frames`` `(M, n_frames, *frame)` (uint8 codes for map methods, float16 ranges otherwise),
     ``goal`` `(M, 3)` float32, ``act`` `(M, 2)` float32 raw targets, ``ret`` `(M,)` float32 scaled returns,
     and ``stats`` (episodes, robot-episodes, arrived, kept samples, wall seconds). ``frame_stride``: steps
-    between the stacked frames, as in training.
+    between the stacked frames, as in training; ``progress_distance``: the reward's goal distance, as in
+    training (`lognav.envs.reward.GoalDistance`).
     """
     from lognav.baselines import OrcaController
 
@@ -70,12 +72,13 @@ def collect_demonstrations(
     expert = OrcaController()
     chunks: dict[str, list] = {"frames": [], "goal": [], "act": [], "ret": []}
     kept = episodes = robot_eps = arrived_total = 0
-    worlds = {}
+    worlds, goal_distance = {}, {}
     bar = tqdm(total=n_samples, desc="ORCA demonstrations", unit="sample", disable=not progress, leave=False)
     while kept < n_samples:
         name = scenarios[episodes % len(scenarios)]
         if name not in worlds:
             worlds[name] = World.from_scenario(name, seed=None, respawn=False)
+            goal_distance[name] = GoalDistance(progress_distance)
         w = worlds[name]
         w.reset(seed * 100003 + episodes)
         expert.reset(w)
@@ -91,9 +94,9 @@ def collect_demonstrations(
             idx = np.flatnonzero(w.active)
             frames = obs["frames"][idx]
             frames = to_codes(frames) if method in MAP_METHODS else frames.astype(np.float16)
-            prev = w.goal_distances()
+            prev = goal_distance[name](w)
             w.step(noisy)
-            rew = paper_reward(prev, w.goal_distances(), w.arrived, w.collided) * reward_scale
+            rew = paper_reward(prev, goal_distance[name](w), w.arrived, w.collided) * reward_scale
             for j, i in enumerate(idx):
                 per_robot[i].append((frames[j], obs["goal"][i], act_raw[i], rew[i]))
             obs = builder(w.scans, w.poses, w.goals)

@@ -16,7 +16,7 @@ import time
 import numpy as np
 import torch
 
-from lognav.envs.reward import paper_reward
+from lognav.envs.reward import GoalDistance, paper_reward
 from lognav.policy.actions import to_command
 from lognav.policy.networks import MAP_METHODS, ActorCritic
 from lognav.sensing import ENCODERS, ObservationBuilder, to_codes
@@ -54,6 +54,7 @@ class RolloutWorker:
         """(Re)build this worker's worlds, e.g. when the curriculum switches stage."""
         self.scenarios = list(scenarios)
         self.worlds, self.builders, self.obs = [], [], []
+        self.goal_distance = [GoalDistance(self.cfg["progress_distance"]) for _ in self.scenarios]
         for name in self.scenarios:
             w = World.from_scenario(name, seed=int(self.rng.integers(2**31)), respawn=self.cfg["respawn"])
             b = ObservationBuilder(self.cfg["method"], w.n, self.cfg["n_frames"], self.cfg["frame_stride"])
@@ -82,6 +83,7 @@ class RolloutWorker:
         s = pickle.loads(blob)
         self.scenarios, self.worlds, self.builders = s["scenarios"], s["worlds"], s["builders"]
         self.obs, self.ep_ret = s["obs"], s["ep_ret"]
+        self.goal_distance = [GoalDistance(self.cfg["progress_distance"]) for _ in self.scenarios]
         self.rng.bit_generator.state = s["rng"]
         torch.set_rng_state(s["torch_rng"])
 
@@ -137,9 +139,9 @@ class RolloutWorker:
                 off += n_act
                 order.append((k, t_step, idx[k]))
                 t0 = time.perf_counter()
-                prev = w.goal_distances()
+                prev = self.goal_distance[k](w)
                 w.step(act)
-                rew = paper_reward(prev, w.goal_distances(), w.arrived, w.collided) * valid
+                rew = paper_reward(prev, self.goal_distance[k](w), w.arrived, w.collided) * valid
                 t_sim += time.perf_counter() - t0
                 term = valid & (w.arrived | w.collided)
                 trunc = valid & w.timed_out

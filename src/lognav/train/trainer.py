@@ -199,6 +199,7 @@ class Trainer:
             seed=cfg.seed,
             progress=progress,
             frame_stride=cfg.frame_stride,
+            progress_distance=cfg.progress_distance,
         )
         if pc.bc_coef > 0.0:
             self.demos = demos
