@@ -7,7 +7,7 @@ under 1 cm per corner); an edge p-q exists when the segment stays more than `rad
 (exactly, by segment-to-segment distance, compiled with Numba; with `radius = 0` it must not touch a wall,
 and the 16-gon has a 1 cm radius). Random obstacles are not walls and are ignored. Units: metres.
 
-Used by the trainer's optional geodesic progress reward (config `progress: geodesic`) and by
+Used by the trainer's optional geodesic progress reward (config `progress_distance: geodesic`) and by
 `benchmarks/path_lengths.py` (the shortest path each test scenario allows).
 """
 
