@@ -18,6 +18,8 @@ import heapq
 import numpy as np
 from numba import njit
 
+from lognav.sim.physics import point_segment_distance
+
 CORNER_SIDES = 16
 POINT_CORNER_M = 0.01  # the 16-gon's inner radius round a wall end when radius = 0
 
@@ -50,15 +52,6 @@ def segments_distance(a, b, walls) -> np.ndarray:
 
 
 @njit(cache=True)
-def _point_segment(px, py, x0, y0, x1, y1):
-    ex, ey = x1 - x0, y1 - y0
-    ee = max(ex * ex + ey * ey, 1e-300)
-    u = min(1.0, max(0.0, ((px - x0) * ex + (py - y0) * ey) / ee))
-    dx, dy = px - (x0 + u * ex), py - (y0 + u * ey)
-    return np.sqrt(dx * dx + dy * dy)
-
-
-@njit(cache=True)
 def min_wall_distance(a, b, walls):
     """`(P,)` m: the smallest `segments_distance` of each segment a[i]-b[i] to any wall (compiled)."""
     out = np.empty(a.shape[0])
@@ -75,8 +68,14 @@ def min_wall_distance(a, b, walls):
                 best = 0.0
                 break
             d = min(
-                min(_point_segment(ax, ay, cx, cy, dx, dy), _point_segment(bx, by, cx, cy, dx, dy)),
-                min(_point_segment(cx, cy, ax, ay, bx, by), _point_segment(dx, dy, ax, ay, bx, by)),
+                min(
+                    point_segment_distance(ax, ay, cx, cy, dx, dy),
+                    point_segment_distance(bx, by, cx, cy, dx, dy),
+                ),
+                min(
+                    point_segment_distance(cx, cy, ax, ay, bx, by),
+                    point_segment_distance(dx, dy, ax, ay, bx, by),
+                ),
             )
             best = min(best, d)
         out[i] = best
