@@ -20,6 +20,30 @@ def load_script(name: str):
     return mod
 
 
+def variant_world(tmp_path, scenario: dict, seed: int):
+    """The World of a scenario dict written by a benchmark script (as YAML under tmp_path), reset with seed."""
+    import yaml
+
+    from lognav.sim import World
+
+    path = tmp_path / f"{scenario['name']}.yaml"
+    path.write_text(yaml.safe_dump(scenario))
+    return World.from_scenario(path, seed=seed)
+
+
+def same_episode(tmp_path, scenario: dict, base_name: str, seed: int = 3):
+    """`(base, variant)` Worlds, asserting that the variant at its reference value is `base_name` itself."""
+    import numpy as np
+
+    from lognav.sim import World
+
+    base, variant = World.from_scenario(base_name, seed=seed), variant_world(tmp_path, scenario, seed)
+    np.testing.assert_array_equal(variant.walls, base.walls)
+    np.testing.assert_array_equal(variant.poses, base.poses)  # the same episode
+    np.testing.assert_array_equal(variant.circles, base.circles)
+    return base, variant
+
+
 def test_checkpoint_sweep_evaluates_each_tested_checkpoint_once_and_plots(tmp_path, monkeypatch):
     sweep_mod = load_script("checkpoint_sweep")
     run = tmp_path / "run"
@@ -71,20 +95,10 @@ def test_corridor_failures_zones_and_counts():
 
 def test_corridor_width_variants_move_only_the_corridor_walls(tmp_path):
     import numpy as np
-    import yaml
-
-    from lognav.sim import World
 
     mod = load_script("corridor_width")
-    base = World.from_scenario("corridor", seed=3)
-    same = tmp_path / "w12.yaml"
-    same.write_text(yaml.safe_dump(mod.corridor_yaml(1.2)))
-    w12 = World.from_scenario(same, seed=3)
-    np.testing.assert_array_equal(w12.walls, base.walls)
-    np.testing.assert_array_equal(w12.poses, base.poses)  # the same episode
-    wide = tmp_path / "w20.yaml"
-    wide.write_text(yaml.safe_dump(mod.corridor_yaml(2.0)))
-    w20 = World.from_scenario(wide, seed=3)
+    base, _ = same_episode(tmp_path, mod.corridor_yaml(1.2), "corridor")
+    w20 = variant_world(tmp_path, mod.corridor_yaml(2.0), seed=3)
     moved = np.abs(w20.walls - base.walls) > 0
     assert moved.sum() == 8 and np.all(np.abs(w20.walls[moved]) == 1.0)  # 8 wall ends, from +-0.6 to +-1.0
     assert np.all(np.abs(base.walls[moved]) == 0.6)
@@ -100,41 +114,28 @@ def test_path_lengths_per_scenario_bounds():
     from lognav.sim import World
     from lognav.sim.constants import GOAL_TOLERANCE
 
+    def straight(scenario: str) -> np.ndarray:
+        """Start-goal straight lines minus the goal tolerance over episodes 0 and 1."""
+        w = World.from_scenario(scenario, seed=0)
+        out = []
+        for seed in range(2):
+            w.reset(seed)
+            out += list(np.hypot(*(w.goals - w.starts[:, :2]).T) - GOAL_TOLERANCE)
+        return np.asarray(out)
+
     mod = load_script("path_lengths")
-    cross = mod.scenario_bounds("cross", 2)  # no walls: the straight line
-    w = World.from_scenario("cross", seed=0)
-    straight = []
-    for seed in range(2):
-        w.reset(seed)
-        straight += list(np.hypot(*(w.goals - w.starts[:, :2]).T) - GOAL_TOLERANCE)
-    np.testing.assert_allclose(cross, straight)
+    np.testing.assert_allclose(mod.scenario_bounds("cross", 2), straight("cross"))  # no walls
     corridor = mod.scenario_bounds("corridor", 2)  # every robot must go through the 3 m corridor
-    w = World.from_scenario("corridor", seed=0)
-    straight = []
-    for seed in range(2):
-        w.reset(seed)
-        straight += list(np.hypot(*(w.goals - w.starts[:, :2]).T) - GOAL_TOLERANCE)
-    assert corridor.shape == (12,) and np.all(corridor >= np.asarray(straight) - 1e-9)
+    assert corridor.shape == (12,) and np.all(corridor >= straight("corridor") - 1e-9)
     assert np.all(np.isfinite(corridor)) and corridor.min() > 3.0
 
 
 def test_narrow_length_variants_scale_only_x(tmp_path):
     import numpy as np
-    import yaml
-
-    from lognav.sim import World
 
     mod = load_script("narrow_length")
-    base = World.from_scenario("env_a_narrow", seed=3)
-    same = tmp_path / "s100.yaml"
-    same.write_text(yaml.safe_dump(mod.narrow_yaml(1.0)))
-    s100 = World.from_scenario(same, seed=3)
-    np.testing.assert_array_equal(s100.walls, base.walls)
-    np.testing.assert_array_equal(s100.poses, base.poses)  # the same episode
-    np.testing.assert_array_equal(s100.circles, base.circles)
-    short = tmp_path / "s065.yaml"
-    short.write_text(yaml.safe_dump(mod.narrow_yaml(0.65)))
-    s065 = World.from_scenario(short, seed=3)
+    base, _ = same_episode(tmp_path, mod.narrow_yaml(1.0), "env_a_narrow")
+    s065 = variant_world(tmp_path, mod.narrow_yaml(0.65), seed=3)
     np.testing.assert_allclose(s065.walls[:, [0, 2]], 0.65 * base.walls[:, [0, 2]])
     np.testing.assert_array_equal(s065.walls[:, [1, 3]], base.walls[:, [1, 3]])  # the width stays 1.8 m
     assert s065.n == base.n == 6 and len(s065.circles) + len(s065.polygons) == 3
