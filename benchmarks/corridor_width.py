@@ -23,7 +23,6 @@ from lognav.eval.report import markdown, run_eval, write_csv
 from lognav.scenarios.schema import resolve_path
 
 HALF_WIDTH = 0.6  # corridor.yaml: the corridor is |y| <= 0.6 m
-DIGITS = {"w": 1, "s": 2}  # decimals of a variant's value in its file names, per tag
 DEFAULT_POLICIES = [f"models/{m}-comb1.pt" for m in ("logmap", "gridmap", "sensor", "angular")] + ["orca"]
 
 
@@ -51,7 +50,8 @@ def measure_variants(
 ) -> list[dict]:
     """Evaluate each policy on each `(value, scenario dict)`; one row per pair, cached under `out`.
 
-    The scenario is written to `OUT/<name>.yaml`, its result to `OUT/<policy label>_<tag><value>.json`.
+    The scenario is written to `OUT/<name>.yaml`, its result to `OUT/<policy label>_<tag.format(value)>.json`
+    (`tag`: a format string such as `"w{:.1f}"`).
     Rows: `{"policy", "value", "Ar", "Ar_se", "timeout", "collision", "Atd"}`.
     """
     names = [label(p) for p in policies]
@@ -65,7 +65,7 @@ def measure_variants(
         path = out / f"{sc['name']}.yaml"
         path.write_text(yaml.safe_dump(sc, sort_keys=False, default_flow_style=None))
         for p in policies:
-            cache = out / f"{label(p)}_{tag}{value:.{DIGITS[tag]}f}.json"
+            cache = out / f"{label(p)}_{tag.format(value)}.json"
             if not cache.exists():
                 m = run_eval(p, [str(path)], episodes, 0, None, progress=False)["metrics"][sc["name"]]
                 tmp = cache.with_suffix(".tmp")
@@ -84,7 +84,7 @@ def measure_variants(
 
 def measure(policies: list[str], widths: list[float], episodes: int, out: Path) -> list[dict]:
     """One row per (policy, width): `{"policy", "width", "Ar", "Ar_se", "timeout", "collision", "Atd"}`."""
-    rows = measure_variants(policies, [(w, corridor_yaml(w)) for w in widths], episodes, out, "w")
+    rows = measure_variants(policies, [(w, corridor_yaml(w)) for w in widths], episodes, out, "w{:.1f}")
     return [{"policy": r["policy"], "width": r.pop("value"), **r} for r in rows]
 
 

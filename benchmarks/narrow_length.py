@@ -60,7 +60,7 @@ def main() -> None:
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args()
     variants = [(s, narrow_yaml(s)) for s in args.scales]
-    rows = measure_variants(args.policies, variants, args.episodes, args.out, "s")
+    rows = measure_variants(args.policies, variants, args.episodes, args.out, "s{:.2f}")
     bound = {}
     for s, sc in variants:
         bound[s] = float(scenario_bounds(str(args.out / f"{sc['name']}.yaml"), args.episodes).mean())

@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from lognav.eval.paper import ENVS, METHOD_LABELS, METHODS, TABLE_II
+from lognav.eval.report import markdown
 from lognav.sim import World
 from lognav.sim.constants import GOAL_TOLERANCE
 from lognav.sim.geodesic import Geodesic
@@ -77,19 +78,16 @@ def main(argv=None) -> None:
                         "paper_ratio": None if paper is None else paper / b,
                     }
                 )
-    f = lambda x, d=2: "-" if x is None else f"{x:.{d}f}"  # noqa: E731
+    f = lambda x: "-" if x is None else f"{x:.2f}"  # noqa: E731
+    cols = ("env", "scenario", "bound_m", "method", "our_Atd", "our_ratio", "paper_Atd", "paper_ratio")
+    head = ["Env.", "scenario", "bound (m)", "method", "our Atd", "our ratio", "paper Atd", "paper ratio"]
+    table = [[r[c] if isinstance(r[c], str) else f(r[c]) for c in cols] for r in rows]
     lines = [
         f"Shortest disc path among the walls (m, mean over {args.episodes} episodes' robots, to within "
         f"{GOAL_TOLERANCE} m of the goal) against Atd (m). Ratio = Atd / bound.",
         "",
-        "| Env. | scenario | bound (m) | method | our Atd | our ratio | paper Atd | paper ratio |",
-        "|---|---|---|---|---|---|---|---|",
+        markdown(head, table),
     ]
-    for r in rows:
-        lines.append(
-            f"| {r['env']} | {r['scenario']} | {f(r['bound_m'])} | {r['method']} | {f(r['our_Atd'])} | "
-            f"{f(r['our_ratio'])} | {f(r['paper_Atd'])} | {f(r['paper_ratio'])} |"
-        )
     text = "\n".join(lines) + "\n"
     print(text)
     if args.out is not None:
