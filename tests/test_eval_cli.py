@@ -164,3 +164,52 @@ def test_render_writes_a_gif_and_the_trajectory_png(tmp_path, capsys):
     assert run(argv + ["--frame-every", "10", "--rays", "0", "--no-progress"]) == 0
     assert gif.stat().st_size > 1000 and (tmp_path / "run_trajectories.png").stat().st_size > 1000
     assert "cross seed 1 (goal-seek)" in capsys.readouterr().out
+
+
+def test_sampled_evaluation_repeats_differs_from_the_mean_and_is_seeded_per_episode(tmp_path, capsys):
+    from lognav.eval.controllers import make_controller
+    from lognav.eval.runner import evaluate
+
+    ckpt = tiny_checkpoint(tmp_path / "angular-test.pt")
+    base = ["eval", "--policy", str(ckpt), "--scenario", "cross", "--episodes", "2", "--json"]
+
+    def metrics(*extra):
+        assert run(base + ["--no-progress", *extra]) == 0
+        return json.loads(capsys.readouterr().out)["cross"]
+
+    mean, sampled = metrics(), metrics("--sampled")
+    assert metrics("--sampled") == sampled  # the noise is seeded
+    assert sampled["Aav"] != mean["Aav"]
+    # episode 1 alone draws the same noise as episode 1 of two: the stream follows the episode's seed
+    ctrl = make_controller(str(ckpt), deterministic=False)
+    two = evaluate(ctrl, "cross", 2, 0, progress=False).records
+    one = evaluate(ctrl, "cross", 1, 1, progress=False).records
+    for key in ("abs_w_sum", "path_length", "finish_step"):
+        assert (getattr(two[1], key) == getattr(one[0], key)).all(), key
+
+
+def test_sampled_controller_draws_from_the_episode_seed():
+    """Per-episode noise: the same world seed gives the same sampled actions, another seed others."""
+    pytest.importorskip("lognav.policy")
+    import numpy as np
+
+    from lognav.eval.controllers import LearnedController
+    from lognav.policy import load_policy
+    from lognav.sim import World
+
+    def first_actions(ckpt, seed, deterministic=False):
+        ctrl = LearnedController(load_policy(ckpt), "t", deterministic=deterministic)
+        world = World.from_scenario("cross", seed=seed)
+        ctrl.reset(world)
+        return ctrl.act(world)
+
+    import tempfile
+    from pathlib import Path
+
+    with tempfile.TemporaryDirectory() as d:
+        ckpt = tiny_checkpoint(Path(d) / "a.pt")
+        a0, a0b, a1 = first_actions(ckpt, 0), first_actions(ckpt, 0), first_actions(ckpt, 1)
+        m0 = first_actions(ckpt, 0, deterministic=True)
+    assert np.array_equal(a0, a0b) and not np.array_equal(a0, m0)
+    assert a0.shape == a1.shape == (8, 2) and not np.allclose(a0, a1)
+    assert (a0[:, 0] >= 0).all() and (a0[:, 0] <= 0.6).all() and (np.abs(a0[:, 1]) <= 0.9).all()

@@ -11,6 +11,10 @@ import os
 import sys
 
 THREADS_HELP = "torch threads for learned policies (0: leave torch's default); 1 is fastest on shared cores"
+SAMPLED_HELP = (
+    "sample each learned policy's action from its Gaussian (as in training; seeded per episode) "
+    "instead of taking the mean"
+)
 POLICY_HELP = "a .pt checkpoint, an .onnx file, 'orca' (privileged baseline) or 'goal-seek' (scripted)"
 
 
@@ -36,6 +40,7 @@ def cmd_eval(args) -> int:
             args.out,
             progress=not args.no_progress,
             torch_threads=args.threads,
+            deterministic=not args.sampled,
         )
     except _USER_ERRORS as e:
         return _fail(e)
@@ -61,6 +66,7 @@ def cmd_reproduce(args) -> int:
             progress=not args.no_progress,
             torch_threads=args.threads,
             workers=args.workers,
+            deterministic=not args.sampled,
         )
     except _USER_ERRORS as e:
         return _fail(e)
@@ -114,6 +120,7 @@ def add_eval_commands(subparsers) -> None:
     s.add_argument("--out", default=None, help="directory for CSV, JSON and trajectory PNGs")
     s.add_argument("--no-progress", action="store_true", help="no progress bar")
     s.add_argument("--threads", type=int, default=1, help=THREADS_HELP)
+    s.add_argument("--sampled", action="store_true", help=SAMPLED_HELP)
     s.set_defaults(fn=cmd_eval)
 
     s = subparsers.add_parser(
@@ -124,6 +131,7 @@ def add_eval_commands(subparsers) -> None:
     s.add_argument("--models", default="models", help="directory of <method>-<combo>.pt and .csv files")
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--no-orca", action="store_true", help="skip the ORCA rows")
+    s.add_argument("--sampled", action="store_true", help=SAMPLED_HELP)
     s.add_argument("--no-progress", action="store_true", help="no progress bar")
     s.add_argument("--threads", type=int, default=1, help=THREADS_HELP)
     s.add_argument(

@@ -46,11 +46,17 @@ class GoalSeekController:
 
 
 class LearnedController:
-    """A learned policy (`Policy.method`, `Policy.n_frames`, `Policy.act(obs, deterministic)`) fed through
-    `ObservationBuilder`, exactly as the environment feeds it: the stack is filled with the first frame at
-    `reset`, and every `act` pushes the current frame."""
+    """A learned policy (`Policy.method`, `Policy.n_frames`, `Policy.act(obs, deterministic, rng)`) fed
+    through `ObservationBuilder`, exactly as the environment feeds it: the stack is filled with the first
+    frame at `reset`, and every `act` pushes the current frame.
+
+    `deterministic=False` samples each raw action from the policy's Gaussian (as in training) instead of
+    taking its mean. The noise is seeded per episode from `(SAMPLE_SEED, world.episode_seed)`, so a
+    sampled evaluation repeats bit for bit and every policy meets the same cases.
+    """
 
     privileged = False
+    SAMPLE_SEED = 0x5A3D
 
     def __init__(self, policy, name: str, deterministic: bool = True):
         self.policy = policy
@@ -58,6 +64,7 @@ class LearnedController:
         self.deterministic = deterministic
         self._builder = None
         self._fresh = True
+        self._rng = np.random.default_rng(self.SAMPLE_SEED)
 
     def reset(self, world) -> None:
         from lognav.sensing import ObservationBuilder
@@ -71,6 +78,9 @@ class LearnedController:
                 int(self.policy.frame_stride),
             )
         self._fresh = True
+        episode_seed = getattr(world, "episode_seed", None)
+        if not self.deterministic and episode_seed is not None:
+            self._rng = np.random.default_rng([self.SAMPLE_SEED, int(episode_seed)])
 
     def act(self, world) -> np.ndarray:
         if self._fresh:
@@ -78,7 +88,11 @@ class LearnedController:
             self._fresh = False
         else:
             obs = self._builder(world.scans, world.poses, world.goals)
-        a = np.asarray(self.policy.act(obs, deterministic=self.deterministic), dtype=np.float64)
+        if self.deterministic:
+            a = self.policy.act(obs, deterministic=True)
+        else:
+            a = self.policy.act(obs, deterministic=False, rng=self._rng)
+        a = np.asarray(a, dtype=np.float64)
         if a.shape != (world.n, 2):
             raise ValueError(
                 f"policy {self.name} returned actions of shape {a.shape}, expected ({world.n}, 2)"
@@ -119,7 +133,8 @@ def make_controller(spec: str, deterministic: bool = True, torch_threads: int | 
     whose message names the path and the problem. For a `.pt` checkpoint the process's torch threads are
     set to `torch_threads` (None: left alone): evaluation runs batches of at most 20 robots, where one
     thread is as fast as two on an idle 2-core machine and ~10x faster when the cores are shared
-    (measured: 5 vs 50 ms per circle2 step for the log map).
+    (measured: 5 vs 50 ms per circle2 step for the log map). `deterministic=False` samples a learned
+    policy's actions (`LearnedController`); ORCA and goal-seek are the same either way.
     """
     s = str(spec)
     if s in ("goal-seek", "goal_seek", "goalseek"):

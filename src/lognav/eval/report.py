@@ -80,11 +80,18 @@ def eval_row(name: str, m: dict) -> list[str]:
 
 
 def eval_markdown(
-    metrics: dict[str, dict], controller: str, episodes: int, seed: int, privileged: bool
+    metrics: dict[str, dict],
+    controller: str,
+    episodes: int,
+    seed: int,
+    privileged: bool,
+    sampled: bool = False,
 ) -> str:
-    """The `lognav eval` table: one row per scenario."""
+    """The `lognav eval` table: one row per scenario (`sampled`: the actions were drawn, not the mean)."""
     head = (
-        f"**{controller}**: {episodes} episodes per scenario, seeds {seed}..{seed + episodes - 1}. "
+        f"**{controller}**: {episodes} episodes per scenario, seeds {seed}..{seed + episodes - 1}"
+        + (", actions sampled from the policy's Gaussian" if sampled else "")
+        + ". "
         "Ar, collision and timeout rates over robot-episodes (Ar ± the half-width of its 95 % interval, "
         "episodes as the unit); Aav (rad/s) over robot-steps, Aav arrived over those of the arrived robots; "
         "Atd (m) and "
@@ -124,8 +131,11 @@ def run_eval(
     out: str | Path | None = None,
     progress: bool = True,
     torch_threads: int | None = 1,
+    deterministic: bool = True,
 ) -> dict:
     """Evaluate the controller `spec` (`make_controller`) on each scenario; write files in `out` if given.
+
+    `deterministic=False` samples a learned policy's actions (seeded per episode; `LearnedController`).
 
     Returns `{"controller", "privileged", "episodes", "seed", "metrics": {scenario: metrics}, "files",
     "markdown"}`. In `out`: `eval_<controller>.csv`, `eval_<controller>.json` and one
@@ -133,11 +143,11 @@ def run_eval(
     """
     from tqdm import tqdm
 
-    from lognav.eval.controllers import make_controller
+    from lognav.eval.controllers import LearnedController, make_controller
     from lognav.eval.render import save_trajectories
     from lognav.eval.runner import evaluate
 
-    ctrl = make_controller(spec, torch_threads=torch_threads)
+    ctrl = make_controller(spec, deterministic=deterministic, torch_threads=torch_threads)
     metrics, files = {}, []
     out_dir = Path(out) if out is not None else None
     with tqdm(
@@ -154,12 +164,15 @@ def run_eval(
                 files.append(
                     str(save_trajectories(res.snapshot, res.trails, png, f"{ctrl.name} seed {seed}"))
                 )
-    md = eval_markdown(metrics, ctrl.name, episodes, seed, getattr(ctrl, "privileged", False))
+    privileged = bool(getattr(ctrl, "privileged", False))
+    sampled = not deterministic and isinstance(ctrl, LearnedController)
+    md = eval_markdown(metrics, ctrl.name, episodes, seed, privileged, sampled)
     result = {
         "controller": ctrl.name,
-        "privileged": bool(getattr(ctrl, "privileged", False)),
+        "privileged": privileged,
         "episodes": episodes,
         "seed": seed,
+        "actions": "sampled" if sampled else "mean",
         "metrics": metrics,
         "markdown": md,
     }

@@ -42,7 +42,9 @@ def model_path(models_dir: str | Path, method: str, combo: str) -> Path:
     return Path(models_dir) / f"{method}-{combo}.pt"
 
 
-def find_models(models_dir: str | Path, torch_threads: int | None = 1) -> dict[tuple[str, str], dict]:
+def find_models(
+    models_dir: str | Path, torch_threads: int | None = 1, deterministic: bool = True
+) -> dict[tuple[str, str], dict]:
     """`(method, combo) -> {"path", "controller" | None, "status"}` for every expected model file.
 
     status: `ok`, `missing` (no file) or `unloadable: <reason>` (the loader's error message).
@@ -56,7 +58,9 @@ def find_models(models_dir: str | Path, torch_threads: int | None = 1) -> dict[t
             entry = {"path": str(p), "controller": None, "status": "missing"}
             if p.is_file():
                 try:
-                    entry["controller"] = make_controller(str(p), torch_threads=torch_threads)
+                    entry["controller"] = make_controller(
+                        str(p), deterministic=deterministic, torch_threads=torch_threads
+                    )
                     entry["status"] = "ok"
                 except (ValueError, NotImplementedError, OSError, RuntimeError) as e:
                     entry["status"] = f"unloadable: {e}"
@@ -164,17 +168,22 @@ _COST = {"circle2": 6, "circle1": 3, "corridor": 2, "env_a_narrow": 2, "env_a_cr
 _WORKER_CONTROLLERS: dict = {}
 
 
-def _eval_job(spec: str, scenario: str, episodes: int, seed: int, torch_threads: int | None):
+def _eval_job(
+    spec: str, scenario: str, episodes: int, seed: int, torch_threads: int | None, deterministic: bool
+):
     """One (controller, scenario) evaluation in a worker process; controllers are loaded once per process."""
     from lognav.eval.controllers import make_controller
     from lognav.eval.runner import evaluate
 
-    if spec not in _WORKER_CONTROLLERS:
-        _WORKER_CONTROLLERS[spec] = make_controller(spec, torch_threads=torch_threads or 1)
-    return evaluate(_WORKER_CONTROLLERS[spec], scenario, episodes, seed, progress=False)
+    key = (spec, deterministic)
+    if key not in _WORKER_CONTROLLERS:
+        _WORKER_CONTROLLERS[key] = make_controller(
+            spec, deterministic=deterministic, torch_threads=torch_threads or 1
+        )
+    return evaluate(_WORKER_CONTROLLERS[key], scenario, episodes, seed, progress=False)
 
 
-def _run_jobs(jobs, controllers, episodes, seed, workers, torch_threads, bar) -> dict:
+def _run_jobs(jobs, controllers, episodes, seed, workers, torch_threads, bar, deterministic=True) -> dict:
     """`{(method, scenario): ScenarioResult}` for `jobs` = [(method, controller spec, scenario)]."""
     from lognav.eval.runner import evaluate
 
@@ -190,7 +199,8 @@ def _run_jobs(jobs, controllers, episodes, seed, workers, torch_threads, bar) ->
     order = sorted(jobs, key=lambda j: -_COST.get(j[2], 1))
     with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
         futures = {
-            pool.submit(_eval_job, spec, sc, episodes, seed, torch_threads): (m, sc) for m, spec, sc in order
+            pool.submit(_eval_job, spec, sc, episodes, seed, torch_threads, deterministic): (m, sc)
+            for m, spec, sc in order
         }
         for fut in as_completed(futures):
             results[futures[fut]] = fut.result()
@@ -208,8 +218,12 @@ def reproduce(
     progress: bool = True,
     torch_threads: int | None = 1,
     workers: int = 1,
+    deterministic: bool = True,
 ) -> dict:
     """Build Table II; write `table2.md/.csv/.json`, trajectory and curve figures in `out`.
+
+    `deterministic=False` samples the learned policies' actions from their Gaussians (seeded per
+    episode, `LearnedController`); ORCA is the same either way.
 
     `workers` > 1 runs the (method, scenario) evaluations in that many processes (one torch thread
     each); every evaluation is seeded the same way, so the table does not depend on `workers`.
@@ -222,7 +236,7 @@ def reproduce(
 
     t0 = time.perf_counter()
     out = Path(out)
-    models = find_models(models_dir, torch_threads)
+    models = find_models(models_dir, torch_threads, deterministic)
     missing = [f"{e['path']} ({e['status']})" for e in models.values() if e["status"] != "ok"]
     orca_ctrl = None
     if orca:
@@ -251,7 +265,7 @@ def reproduce(
         e["path"]: e["controller"] for e in models.values() if e["status"] == "ok"
     }
     with tqdm(total=n_eps, desc="reproduce Table II", unit="ep", disable=not progress) as bar:
-        results = _run_jobs(jobs, controllers, episodes, seed, workers, torch_threads, bar)
+        results = _run_jobs(jobs, controllers, episodes, seed, workers, torch_threads, bar, deterministic)
 
     rows, panels = [], {}
     for env, method, label, entry in plan:
@@ -290,7 +304,8 @@ def reproduce(
     wall = time.perf_counter() - t0
     md = [
         f"# Table II reproduction: {episodes} episodes per scenario (seeds {seed}..{seed + episodes - 1}); "
-        f"the paper used 50",
+        f"the paper used 50"
+        + ("; learned policies' actions sampled from their Gaussians" if not deterministic else ""),
         "",
         "Comb2 models on Env. a (env_a_crowd, env_a_narrow, pooled), Comb1 models on Env. b-e. "
         "Ar over robot-episodes, with the half-width of its 95 % interval over episodes (1.96 standard errors, "
@@ -318,7 +333,14 @@ def reproduce(
         str(
             write_json(
                 out / "table2.json",
-                {"episodes": episodes, "seed": seed, "rows": rows, "missing": missing, "wall_s": wall},
+                {
+                    "episodes": episodes,
+                    "seed": seed,
+                    "actions": "mean" if deterministic else "sampled",
+                    "rows": rows,
+                    "missing": missing,
+                    "wall_s": wall,
+                },
             )
         )
     )

@@ -104,6 +104,7 @@ class World:
         """Draw a new episode; returns the state at t = 0 with scans cast."""
         if seed is not None:
             self.rng = np.random.default_rng(seed)
+        self.episode_seed: int | None = None if seed is None else int(seed)
         ep = self._sampler.sample(self.rng)
         self.layout: StaticLayout = ep.layout
         self.poses = ep.starts.copy()
