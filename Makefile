@@ -14,7 +14,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/lognav reproduce --episodes 2 --out demo
+	$(BIN)/lognav reproduce --episodes 2 --sampled --out demo
 
 test: $(STAMP)
 	$(BIN)/ruff check .

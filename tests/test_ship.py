@@ -84,3 +84,36 @@ def test_card_names_a_frame_stride_only_when_it_is_not_the_papers():
 
     assert stride_note(1) == ""
     assert stride_note(3) == " (3 steps = 0.3 s apart)"
+
+
+def test_cards_rewrites_only_the_evaluation_section_with_each_table(tmp_path, capsys):
+    base = {
+        "env": "Env. e",
+        "scenario": "corridor",
+        "method": "logarithmic map",
+        "Aav": 0.2,
+        "Atd": 7.0,
+        "paper_Ar": 0.86,
+        "paper_Aav": 0.628,
+        "paper_Atd": 6.38,
+        "collision_static": 0.0,
+        "collision_robot": 0.0,
+        "timeout": 0.5,
+        "n_robot_episodes": 300,
+        "note": "",
+    }
+    mean, sampled = tmp_path / "mean.json", tmp_path / "sampled.json"
+    mean.write_text(json.dumps({"episodes": 50, "rows": [dict(base, Ar=0.42)]}))
+    sampled.write_text(json.dumps({"episodes": 50, "actions": "sampled", "rows": [dict(base, Ar=0.68)]}))
+    card = tmp_path / "logmap-comb1.md"
+    head, tail = "# logmap-comb1\n\nnotes stay\n\n", "\n## Config\n\n```yaml\nseed: 0\n```\n"
+    card.write_text(head + "## Evaluation on the test scenarios\n\nold rows\n" + tail)
+    assert main(["cards", str(card), "--table", str(sampled), "--table", str(mean)]) == 0
+    text = card.read_text()
+    assert text.startswith(head) and text.endswith(tail) and "old rows" not in text
+    i, j = text.index("| 0.680 |"), text.index("| 0.420 |")
+    assert i < j and "--sampled`: actions sampled" in text[:i] and "the mean action" in text[i:j]
+    bad = tmp_path / "notamodel.md"
+    bad.write_text("x")
+    assert main(["cards", str(bad), "--table", str(mean)]) != 0
+    assert "notamodel.md" in capsys.readouterr().err

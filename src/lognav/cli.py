@@ -111,6 +111,14 @@ def _cmd_ship(args) -> int:
     return 0
 
 
+def _cmd_cards(args) -> int:
+    from lognav.ship import refresh_card_evaluation
+
+    for card in args.cards:
+        print(f"wrote {refresh_card_evaluation(card, args.table)}")
+    return 0
+
+
 def _cmd_average(args) -> int:
     from lognav.policy.checkpoint import atomic_torch_save, average_checkpoints
 
@@ -157,9 +165,22 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("ship", help="a run's best checkpoint -> models/<name>.{pt,onnx,csv,png,md}")
     s.add_argument("run_dir", nargs="+", help="training run directories (runs/<name>)")
     s.add_argument("--models", default="models", help="output directory")
-    s.add_argument("--table", help="a `lognav reproduce` table2.json: its rows go into the model card")
+    s.add_argument(
+        "--table",
+        action="append",
+        help="a `lognav reproduce` table2.json: its rows go into the model card (repeat for several)",
+    )
     s.add_argument("--no-onnx", action="store_true", help="skip the ONNX export")
     s.set_defaults(fn=_cmd_ship)
+
+    s = sub.add_parser(
+        "cards", help="rewrite the evaluation section of shipped model cards from reproduce tables"
+    )
+    s.add_argument("cards", nargs="+", help="model cards (models/<method>-<combo>.md)")
+    s.add_argument(
+        "--table", action="append", required=True, help="a `lognav reproduce` table2.json (repeatable)"
+    )
+    s.set_defaults(fn=_cmd_cards)
 
     from lognav.deploy.commands import add_deploy_commands
     from lognav.eval.commands import add_eval_commands

@@ -113,33 +113,77 @@ def plot_run(rows: list[dict], path: Path, title: str) -> Path:
     return path
 
 
-def _eval_section(name: str, method: str, combo: str, table: Path | None) -> list[str]:
-    if table is None:
+EVAL_HEADING = "## Evaluation on the test scenarios"
+
+
+def _table_protocol(doc: dict) -> str:
+    if doc.get("actions") == "sampled":
+        return "`lognav reproduce --sampled`: actions sampled from the policy's Gaussian, seeded per episode"
+    return "`lognav reproduce`: the mean action"
+
+
+def _eval_section(name: str, method: str, combo: str, tables: list[Path]) -> list[str]:
+    """This model's rows (and ORCA's) of each `lognav reproduce` table2.json in `tables`, one block each."""
+    if not tables:
         return ["No evaluation table given (`lognav ship RUN_DIR --table reproduce/table2.json`)."]
-    rows = json.loads(Path(table).read_text())["rows"]
     envs = [e for e, spec in ENVS.items() if spec["combo"] == combo]
     labels = {METHOD_LABELS[method], "ORCA (privileged)"}
-    keep = [r for r in rows if r["env"] in {f"Env. {e}" for e in envs} and r["method"] in labels]
-    if not keep:
-        return [f"`{table}` has no rows for {name}."]
-    return [
-        f"From `{table}` (`lognav reproduce`, seeds 0..N-1 per scenario; ORCA rows for reference).",
-        "",
-        markdown(TABLE_HEADERS, [table_cells(r) for r in keep]),
-    ]
+    out: list[str] = []
+    for table in tables:
+        doc = json.loads(Path(table).read_text())
+        keep = [r for r in doc["rows"] if r["env"] in {f"Env. {e}" for e in envs} and r["method"] in labels]
+        if out:
+            out.append("")
+        if not keep:
+            out.append(f"`{table}` has no rows for {name}.")
+            continue
+        out += [
+            f"From `{table}` ({_table_protocol(doc)}; {doc.get('episodes', 'N')} episodes, seeds "
+            f"0..N-1 per scenario; ORCA rows for reference).",
+            "",
+            markdown(TABLE_HEADERS, [table_cells(r) for r in keep]),
+        ]
+    return out
+
+
+def refresh_card_evaluation(card: str | Path, tables: list[str | Path]) -> Path:
+    """Rewrite the evaluation section of a shipped model card `models/<method>-<combo>.md` from `tables`
+    (`lognav reproduce` table2.json files), leaving the rest of the card as it is."""
+    card = Path(card)
+    if not card.is_file():
+        raise ShipError(f"{card}: no model card")
+    text = card.read_text()
+    name = card.stem
+    try:
+        method, combo = name.rsplit("-", 1)
+    except ValueError:
+        raise ShipError(f"{card}: a card is named <method>-<combo>.md") from None
+    if combo not in {spec["combo"] for spec in ENVS.values()} or method not in METHOD_LABELS:
+        raise ShipError(f"{card}: unknown method or combination in the name {name!r}")
+    start = text.find(EVAL_HEADING)
+    if start < 0:
+        raise ShipError(f"{card}: no '{EVAL_HEADING}' section")
+    end = text.find("\n## ", start + len(EVAL_HEADING))
+    section = "\n".join(
+        [EVAL_HEADING, "", *_eval_section(name, method, combo, [Path(t) for t in tables]), ""]
+    )
+    card.write_text(text[:start] + section + (text[end:] if end >= 0 else "\n"))
+    return card
 
 
 def ship(
     run_dir: str | Path,
     models_dir: str | Path = "models",
-    table: str | Path | None = None,
+    table: str | Path | list[str | Path] | None = None,
     export: bool = True,
 ) -> dict:
-    """Write `models_dir/<name>.{pt,onnx,csv,png,md}` from `run_dir` (its best.pt and log.csv).
+    """Write `models_dir/<name>.{pt,onnx,csv,png,md}` from `run_dir` (its best.pt and log.csv); the card's
+    evaluation holds this model's rows of each `lognav reproduce` table2.json in `table` (one or a list).
 
     Returns `{"name", "files", "best_epoch", "epochs", ...}`; raises ShipError naming what is missing.
     """
     run_dir, models_dir = Path(run_dir), Path(models_dir)
+    tables = [] if table is None else [Path(t) for t in ([table] if isinstance(table, str | Path) else table)]
     for f in ("best.pt", "latest.pt", "log.csv", "config.yaml"):
         if not (run_dir / f).is_file():
             raise ShipError(f"{run_dir}: no {f}; is this a lognav training run directory?")
@@ -248,9 +292,9 @@ def ship(
         f"Per-epoch log: [`{name}.csv`]({name}.csv). In-training test reach rate by epoch: "
         + ", ".join(f"{int(float(e))}: {r:.2f}" for e, r in tests),
         "",
-        "## Evaluation on the test scenarios",
+        EVAL_HEADING,
         "",
-        *_eval_section(name, method, combo, Path(table) if table else None),
+        *_eval_section(name, method, combo, tables),
         "",
         "## Config",
         "",
