@@ -156,6 +156,14 @@ def test_reproduce_table_does_not_depend_on_the_number_of_worker_processes(tmp_p
     two = reproduce(out=tmp_path / "two", workers=2, **kw)["rows"]
     assert json.dumps(one) == json.dumps(two)  # (NaN != NaN: compare the text)
     assert any(r["method"] == "sensor-level" and r["Ar"] is not None for r in one)
+    kw["orca"] = False
+    s1 = reproduce(out=tmp_path / "s1", workers=1, deterministic=False, **kw)["rows"]
+    s2 = reproduce(out=tmp_path / "s2", workers=2, deterministic=False, **kw)["rows"]
+    assert json.dumps(s1) == json.dumps(s2)  # sampled noise follows the episode, not the process
+    no_orca = [r for r in one if not r["method"].startswith("ORCA")]
+    learned = [(a, b) for a, b in zip(no_orca, s1, strict=True) if a["Ar"] is not None]
+    assert learned and all(a["Aav"] != b["Aav"] for a, b in learned)
+    assert json.loads((tmp_path / "s1" / "table2.json").read_text())["actions"] == "sampled"
 
 
 def test_render_writes_a_gif_and_the_trajectory_png(tmp_path, capsys):
