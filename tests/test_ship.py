@@ -117,3 +117,5 @@ def test_cards_rewrites_only_the_evaluation_section_with_each_table(tmp_path, ca
     bad.write_text("x")
     assert main(["cards", str(bad), "--table", str(mean)]) != 0
     assert "notamodel.md" in capsys.readouterr().err
+    assert main(["cards", str(card), "--table", str(tmp_path / "absent.json")]) != 0
+    assert "absent.json: not a readable" in capsys.readouterr().err and card.read_text() == text

@@ -130,16 +130,23 @@ def _eval_section(name: str, method: str, combo: str, tables: list[Path]) -> lis
     labels = {METHOD_LABELS[method], "ORCA (privileged)"}
     out: list[str] = []
     for table in tables:
-        doc = json.loads(Path(table).read_text())
+        try:
+            doc = json.loads(Path(table).read_text())
+        except (OSError, ValueError) as e:
+            raise ShipError(f"{table}: not a readable `lognav reproduce` table2.json ({e})") from e
         keep = [r for r in doc["rows"] if r["env"] in {f"Env. {e}" for e in envs} and r["method"] in labels]
         if out:
             out.append("")
         if not keep:
             out.append(f"`{table}` has no rows for {name}.")
             continue
+        seeds = (
+            f"{doc['episodes']} episodes, seeds {doc.get('seed', 0)}..{doc.get('seed', 0) + doc['episodes'] - 1}"
+            if "episodes" in doc
+            else "seeds 0..N-1"
+        )
         out += [
-            f"From `{table}` ({_table_protocol(doc)}; {doc.get('episodes', 'N')} episodes, seeds "
-            f"0..N-1 per scenario; ORCA rows for reference).",
+            f"From `{table}` ({_table_protocol(doc)}; {seeds} per scenario; ORCA rows for reference).",
             "",
             markdown(TABLE_HEADERS, [table_cells(r) for r in keep]),
         ]
