@@ -196,7 +196,7 @@ def test_sampled_evaluation_repeats_differs_from_the_mean_and_is_seeded_per_epis
         assert (getattr(two[1], key) == getattr(one[0], key)).all(), key
 
 
-def test_sampled_controller_draws_from_the_episode_seed():
+def test_sampled_controller_draws_from_the_episode_seed(tmp_path):
     """Per-episode noise: the same world seed gives the same sampled actions, another seed others."""
     pytest.importorskip("lognav.policy")
     import numpy as np
@@ -205,19 +205,16 @@ def test_sampled_controller_draws_from_the_episode_seed():
     from lognav.policy import load_policy
     from lognav.sim import World
 
-    def first_actions(ckpt, seed, deterministic=False):
+    ckpt = tiny_checkpoint(tmp_path / "a.pt")
+
+    def first_actions(seed, deterministic=False):
         ctrl = LearnedController(load_policy(ckpt), "t", deterministic=deterministic)
         world = World.from_scenario("cross", seed=seed)
         ctrl.reset(world)
         return ctrl.act(world)
 
-    import tempfile
-    from pathlib import Path
-
-    with tempfile.TemporaryDirectory() as d:
-        ckpt = tiny_checkpoint(Path(d) / "a.pt")
-        a0, a0b, a1 = first_actions(ckpt, 0), first_actions(ckpt, 0), first_actions(ckpt, 1)
-        m0 = first_actions(ckpt, 0, deterministic=True)
+    a0, a0b, a1 = first_actions(0), first_actions(0), first_actions(1)
+    m0 = first_actions(0, deterministic=True)
     assert np.array_equal(a0, a0b) and not np.array_equal(a0, m0)
     assert a0.shape == a1.shape == (8, 2) and not np.allclose(a0, a1)
     assert (a0[:, 0] >= 0).all() and (a0[:, 0] <= 0.6).all() and (np.abs(a0[:, 1]) <= 0.9).all()
