@@ -140,11 +140,8 @@ def _eval_section(name: str, method: str, combo: str, tables: list[Path]) -> lis
         if not keep:
             out.append(f"`{table}` has no rows for {name}.")
             continue
-        seeds = (
-            f"{doc['episodes']} episodes, seeds {doc.get('seed', 0)}..{doc.get('seed', 0) + doc['episodes'] - 1}"
-            if "episodes" in doc
-            else "seeds 0..N-1"
-        )
+        first, n = doc.get("seed", 0), doc.get("episodes")
+        seeds = f"{n} episodes, seeds {first}..{first + n - 1}" if n else "seeds 0..N-1"
         out += [
             f"From `{table}` ({_table_protocol(doc)}; {seeds} per scenario; ORCA rows for reference).",
             "",

@@ -78,9 +78,8 @@ class LearnedController:
                 int(self.policy.frame_stride),
             )
         self._fresh = True
-        episode_seed = getattr(world, "episode_seed", None)
-        if not self.deterministic and episode_seed is not None:
-            self._rng = np.random.default_rng([self.SAMPLE_SEED, int(episode_seed)])
+        if not self.deterministic and world.episode_seed is not None:
+            self._rng = np.random.default_rng([self.SAMPLE_SEED, world.episode_seed])
 
     def act(self, world) -> np.ndarray:
         if self._fresh:
