@@ -34,8 +34,13 @@ def read_test_log(run: Path) -> dict[int, tuple[float, float]]:
         }
 
 
-def sweep(run: Path, scenarios: list[str], episodes: int, out: Path, threads: int = 1) -> list[dict]:
-    """One row per tested checkpoint: `{"epoch", "wall_min", "test_reach", "<scenario>_Ar", "<scenario>_timeout"}`."""
+def sweep(
+    run: Path, scenarios: list[str], episodes: int, out: Path, threads: int = 1, sampled: bool = False
+) -> list[dict]:
+    """One row per tested checkpoint: `{"epoch", "wall_min", "test_reach", "<scenario>_Ar", "<scenario>_timeout"}`.
+
+    `sampled` draws the actions from the policy's Gaussian (`lognav eval --sampled`, Table II's protocol);
+    its cache files end in `.sampled.json`, so the two protocols never mix."""
     from tqdm import tqdm
 
     from lognav.eval.metrics import jsonable
@@ -47,13 +52,20 @@ def sweep(run: Path, scenarios: list[str], episodes: int, out: Path, threads: in
     out.mkdir(parents=True, exist_ok=True)
     tests, rows = read_test_log(run), []
     for c in tqdm(ckpts, desc=run.name, unit="ckpt"):
-        cache = out / f"{c.stem}.json"
+        cache = out / f"{c.stem}{'.sampled' if sampled else ''}.json"
         m = json.loads(cache.read_text()) if cache.is_file() else {}
         if not all(s in m for s in scenarios):
             m = jsonable(
-                run_eval(str(c), scenarios, episodes, 0, None, progress=False, torch_threads=threads)[
-                    "metrics"
-                ]
+                run_eval(
+                    str(c),
+                    scenarios,
+                    episodes,
+                    0,
+                    None,
+                    progress=False,
+                    torch_threads=threads,
+                    deterministic=not sampled,
+                )["metrics"]
             )
             tmp = cache.with_suffix(".tmp")
             tmp.write_text(json.dumps(m))
@@ -117,6 +129,7 @@ def main() -> None:
     p.add_argument("--episodes", type=int, default=20)
     p.add_argument("--out", type=Path, required=True, help="folder for the per-checkpoint JSON, CSV and PNG")
     p.add_argument("--threads", type=int, default=1, help="torch threads (1 is fastest on shared cores)")
+    p.add_argument("--sampled", action="store_true", help="sample the actions (Table II's protocol)")
     p.add_argument("--compare", type=Path, nargs="+", help="instead: plot --column of these sweep folders")
     p.add_argument("--column", default="corridor_Ar", help="with --compare: the sweep.csv column to plot")
     a = p.parse_args()
@@ -125,7 +138,7 @@ def main() -> None:
         return
     if a.run is None or not a.scenario:
         p.error("a run and --scenario are needed (or --compare)")
-    rows = sweep(a.run, a.scenario, a.episodes, a.out, a.threads)
+    rows = sweep(a.run, a.scenario, a.episodes, a.out, a.threads, a.sampled)
     keys = list(rows[0])
     print(markdown(keys, [[fmt(r[k]) for k in keys] for r in rows]))
     for s in a.scenario:

@@ -396,6 +396,46 @@ def test_best_checkpoint_ties_go_to_the_later_epoch(tmp_path, monkeypatch):
     assert load_policy(tested[-1]).method == "logmap"
 
 
+def test_eval_sampled_tests_with_sampled_actions(tmp_path, monkeypatch):
+    seen = []
+
+    def fake_reach(model, scenarios, episodes, deterministic=True):
+        seen.append(deterministic)
+        return 0.5
+
+    monkeypatch.setattr("lognav.train.trainer.reach_rate", fake_reach)
+    Trainer(tiny(epochs=1), tmp_path / "mean").train(progress=False)
+    Trainer(tiny(epochs=1, eval_sampled=True), tmp_path / "sampled").train(progress=False)
+    assert seen == [True, False]
+
+
+def test_sampled_reach_rate_samples_and_repeats(monkeypatch):
+    """The sampled in-training test draws actions (seeded per episode): repeatable, not the mean policy."""
+    from lognav.eval.controllers import LearnedController
+    from lognav.train import quick_eval
+
+    drawn = []
+
+    class Spy(LearnedController):
+        def act(self, world):
+            a = super().act(world)
+            drawn.append(a.copy())
+            return a
+
+    monkeypatch.setattr(quick_eval, "LearnedController", Spy)
+    torch.manual_seed(0)
+    model = ActorCritic("logmap", (48, 48), 3, channels=(4, 8, 8))
+    model.eval()
+    runs = []
+    for deterministic in (True, False, False):
+        drawn.clear()
+        reach = quick_eval.reach_rate(model, ["real_static"], 1, deterministic=deterministic)
+        assert 0.0 <= reach <= 1.0
+        runs.append(np.concatenate(drawn[:20]))
+    np.testing.assert_array_equal(runs[1], runs[2])
+    assert not np.allclose(runs[0], runs[1])
+
+
 def test_averaged_checkpoint_is_the_mean_of_the_weights_and_refuses_other_networks(tmp_path, capsys):
     from lognav.cli import main
     from lognav.policy.checkpoint import CheckpointError, atomic_torch_save, average_checkpoints, model_record

@@ -228,6 +228,7 @@ def ship(
 
     tests = [(r["epoch"], float(r["ReachRate"])) for r in rows if r.get("ReachRate") not in ("", "nan")]
     sizes = {p.name: p.stat().st_size for p in files if p.is_file()}
+    test_actions = "sampled" if cfg.get("eval_sampled") else "deterministic"
     card = [
         f"# {name}: {METHOD_LABELS[method]} policy trained on {combo.capitalize()}",
         "",
@@ -240,7 +241,7 @@ def ship(
         f"- shipped checkpoint: epoch {best['epoch']} ({best['samples']:,} samples, "
         f"{best['wall_time'] / 60:.1f} min), the best in-training test reach rate "
         f"{best['best_reach']:.3f} on {', '.join(cfg.get('eval_scenarios') or [])} "
-        f"({cfg.get('eval_episodes')} deterministic episodes each, every {cfg.get('eval_every')} epochs)",
+        f"({cfg.get('eval_episodes')} {test_actions} episodes each, every {cfg.get('eval_every')} epochs)",
         "- hardware (the machine that ran `lognav ship`): "
         f"{hw['cpu']}, {hw['logical_cores']} logical cores, {hw['gpu']}; Python {hw['python']}, "
         f"torch {hw['torch']}; PPO update on {cfg.get('device', 'cpu')}, bf16 autocast "

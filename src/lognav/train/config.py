@@ -156,6 +156,11 @@ class TrainConfig(_Strict):
     eval_every: int = Field(default=20, ge=1, description="paper: test every 20 epochs")
     eval_episodes: int = Field(default=20, ge=0, description="paper: 20 test episodes")
     eval_scenarios: list[str] | None = Field(default=None, description="default: the training scenarios")
+    eval_sampled: bool = Field(
+        default=False,
+        description="ours: test with actions sampled from the policy's Gaussian (seeded per episode, as "
+        "`lognav reproduce --sampled`, Table II's protocol) instead of its mean",
+    )
     checkpoint_every: int = Field(default=1, ge=1, description="epochs between 'latest' checkpoints")
 
     @model_validator(mode="after")

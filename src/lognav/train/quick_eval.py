@@ -1,4 +1,4 @@
-"""The in-training test (paper: every 20 epochs, 20 test episodes): reach rate of the mean policy.
+"""The in-training test (paper: every 20 epochs, 20 test episodes): reach rate of the policy.
 
 It runs the evaluation's own episode runner (`lognav.eval.runner`) with the live network wrapped as a
 `Policy`, so training tests and `lognav eval` measure the same thing the same way.
@@ -14,9 +14,12 @@ EVAL_SEED_BASE = 1_000_000
 """Test episodes use seeds EVAL_SEED_BASE + i, disjoint from the training streams."""
 
 
-def reach_rate(model, scenarios: list[str], episodes: int) -> float:
-    """Fraction of robot-episodes that arrive without collision, over `episodes` per scenario."""
-    ctrl = LearnedController(Policy(model), "training-test")
+def reach_rate(model, scenarios: list[str], episodes: int, deterministic: bool = True) -> float:
+    """Fraction of robot-episodes that arrive without collision, over `episodes` per scenario.
+
+    `deterministic=False` samples the actions, seeded per episode (`LearnedController`), as Table II does.
+    """
+    ctrl = LearnedController(Policy(model), "training-test", deterministic=deterministic)
     arrived = total = 0
     for name in scenarios:
         res = evaluate(ctrl, name, episodes, EVAL_SEED_BASE, progress=False, keep_first_trails=False)

@@ -361,7 +361,9 @@ class Trainer:
                 reach = float("nan")
                 if cfg.eval_episodes and (self.epoch % cfg.eval_every == 0 or self.epoch == target):
                     t0 = time.perf_counter()
-                    reach = reach_rate(self.model, cfg.eval_names, cfg.eval_episodes)
+                    reach = reach_rate(
+                        self.model, cfg.eval_names, cfg.eval_episodes, deterministic=not cfg.eval_sampled
+                    )
                     t_eval = time.perf_counter() - t0
                     self.last_reach = reach
                 self.wall += time.perf_counter() - t_start
