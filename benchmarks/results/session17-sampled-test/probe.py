@@ -19,15 +19,20 @@ Usage: python probe.py test|score|report RUN... [--dir DIR]
 from __future__ import annotations
 
 import argparse
-import csv
 import json
+import math
 import time
 from pathlib import Path
 
 import yaml
 
-COMB1 = ["circle1", "circle2", "cross", "corridor"]
-COMB2 = ["env_a_crowd", "env_a_narrow"]
+from lognav.eval.paper import ENVS
+from lognav.eval.reproduce import read_training_log
+
+# The scenarios Table II tests each combination's models on (Comb1: Env. b-e; Comb2: Env. a).
+COMB1, COMB2 = (
+    [sc for e in ENVS.values() if e["combo"] == c for sc in e["scenarios"]] for c in ("comb1", "comb2")
+)
 MODES = ("mean", "sampled")
 EARLIEST_TOL = 0.03
 """`earliest`: about 1.5 binomial standard errors of a 0.9 reach over the test's ~200 robot-episodes."""
@@ -39,12 +44,12 @@ def _config(run: Path) -> dict:
 
 def _logged(run: Path) -> dict[str, float]:
     """`{epoch_NNNN: ReachRate}` of the run's in-training tests."""
-    with open(run / "log.csv", newline="") as f:
-        return {
-            f"epoch_{int(r['epoch']):04d}": float(r["ReachRate"])
-            for r in csv.DictReader(f)
-            if r["ReachRate"] not in ("", "nan")
-        }
+    log = read_training_log(run / "log.csv")
+    return {
+        f"epoch_{int(e):04d}": r
+        for e, r in zip(log["epoch"], log["ReachRate"], strict=True)
+        if math.isfinite(r)
+    }
 
 
 def _save(path: Path, obj) -> None:
