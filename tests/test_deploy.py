@@ -65,7 +65,7 @@ def scene_world(world_factory):
 
 
 # -- export ------------------------------------------------------------------------------------------
-@pytest.mark.parametrize("method", ["logmap", "logpolar", "gridmap", "sensor", "angular"])
+@pytest.mark.parametrize("method", ["logmap", "logpolar", "logmap360", "gridmap", "sensor", "angular"])
 def test_onnx_matches_torch(tmp_path, method):
     model = _model(method, seed=1)
     r = export_onnx(model, tmp_path / f"{method}.onnx")

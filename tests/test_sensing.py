@@ -214,6 +214,39 @@ def test_orientation_heading_up_left_on_the_left():
     assert np.all(jj[sector == 23] >= 23) and np.all(jj[sector == 24] <= 24)
 
 
+def test_full_disc_span_spreads_the_sectors_over_the_whole_disc():
+    """span 360 (`logmap360`): the warp of the 480-row source equals the table, every pixel of the disc
+    shows a sector at twice its bearing, heading up, left on the left; twice the front half's pixels."""
+    rings = np.random.default_rng(3).random((2, 48, 48), dtype=np.float32)
+    np.testing.assert_array_equal(rings_to_log_map(rings, 360), log_map_warppolar(rings, 360))
+    scans = random_scans(11)
+    ref = log_map_warppolar(log_polar_rings(downsample(scans)), 360)
+    np.testing.assert_array_equal(logmap_mod.log_map_360(scans), ref)
+    np.testing.assert_array_equal(from_codes(logmap_mod.log_map_360_codes(scans)), ref)
+    sector, ring = pixel_sector_ring(360)
+    front, _ = pixel_sector_ring(180)
+    beta, rho = pixel_geometry()
+    shown = sector >= 0
+    np.testing.assert_array_equal(shown, np.rint(rho / 0.5) < 48)  # only outside the disc is fixed
+    assert shown.sum() == 2 * (front >= 0).sum()
+    np.testing.assert_array_equal(ring, np.where(shown, np.rint(rho / 0.5), -1))
+    # image angle beta = twice the bearing: the sector containing beta / 2, or the next one within half a
+    # source row (the same clockwise half-row turn as span 180), modulo 48 at the bottom seam
+    ideal = np.floor((beta / 2 + np.pi / 2) / SECTOR).astype(int) % 48
+    off = (sector - ideal)[shown] % 48
+    assert set(np.unique(off)) <= {0, 1} and np.mean(off == 0) >= 0.85
+    counts = np.bincount(sector[shown], minlength=48)
+    assert counts.min() >= 30 and counts.max() <= 45  # about 1780 / 48 pixels per sector
+    ii, jj = np.mgrid[0:48, 0:48]
+    assert ii[sector == 23].mean() < 10 and jj[sector == 23].mean() >= 23.5  # heading up, right of it 23
+    assert ii[sector == 24].mean() < 10 and jj[sector == 24].mean() <= 23.5
+    assert jj[sector == 36].mean() < 9 and jj[sector == 11].mean() > 38  # 45-49 deg left / right: the sides
+    assert ii[sector == 0].mean() > 38 and ii[sector == 47].mean() > 38  # 90 deg: the bottom seam
+    assert jj[sector == 0].mean() > jj[sector == 47].mean()
+    with pytest.raises(ValueError, match="span"):
+        logmap_mod.row_sectors(270)
+
+
 # ---------------------------------------------------------------- log map: pictures of known obstacles
 
 
@@ -409,7 +442,7 @@ def test_goal_features_invert(pose, goal):
 
 
 def test_registry_shapes_dtypes_and_spaces():
-    assert set(ENCODERS) == {"logmap", "logpolar", "gridmap", "sensor", "angular"}
+    assert set(ENCODERS) == {"logmap", "logpolar", "logmap360", "gridmap", "sensor", "angular"}
     scans = random_scans(4)
     for name, enc in ENCODERS.items():
         assert enc.name == name
@@ -431,7 +464,7 @@ def test_registry_shapes_dtypes_and_spaces():
         get_encoder("nope")
 
 
-@pytest.mark.parametrize("method", ["logmap", "logpolar", "gridmap", "sensor", "angular"])
+@pytest.mark.parametrize("method", ["logmap", "logpolar", "logmap360", "gridmap", "sensor", "angular"])
 def test_observation_builder(method):
     n = 3
     ob = ObservationBuilder(method, n_robots=n)

@@ -10,7 +10,7 @@ from gymnasium import spaces
 
 from ._conventions import MAP_SIZE, N_BEAMS, N_RINGS, N_SECTORS
 from .gridmap import grid_map, grid_map_codes
-from .logmap import log_map, log_map_codes, ring_image, ring_image_codes
+from .logmap import log_map, log_map_360, log_map_360_codes, log_map_codes, ring_image, ring_image_codes
 from .scan import angular, raw
 from .stack import FrameStack, goal_features
 
@@ -63,6 +63,14 @@ ENCODERS: dict[str, Encoder] = {
         description="ablation (ours): the log map's sector x ring image, before the Cartesian warp",
         is_map=True,
     ),
+    "logmap360": Encoder(
+        name="logmap360",
+        frame_shape=(MAP_SIZE, MAP_SIZE),
+        encode=log_map_360,
+        encode_codes=log_map_360_codes,
+        description="trial (ours): the log map with the 48 sectors spread over the whole disc (warpPolar's 360 deg)",
+        is_map=True,
+    ),
     "gridmap": Encoder(
         name="gridmap",
         frame_shape=(MAP_SIZE, MAP_SIZE),
@@ -81,7 +89,8 @@ ENCODERS: dict[str, Encoder] = {
         description="48 down-sampled ranges, normalised",
     ),
 }
-"""Observation methods by name: ``logmap``, ``logpolar`` (our ablation), ``gridmap``, ``sensor``, ``angular``."""
+"""Observation methods by name: ``logmap``, ``logpolar`` and ``logmap360`` (our ablation and trial), ``gridmap``,
+``sensor``, ``angular``."""
 
 
 def get_encoder(method: str) -> Encoder:

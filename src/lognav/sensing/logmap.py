@@ -69,38 +69,51 @@ WARP_FLAGS = cv2.INTER_NEAREST | cv2.WARP_POLAR_LINEAR | cv2.WARP_INVERSE_MAP | 
 """warpPolar flags (see the module docstring for the choice of INTER_NEAREST)."""
 
 
-def row_sectors() -> np.ndarray:
+SPANS = (180, 360)
+"""Image angle the 48 sectors fill, in degrees: 180 = their true bearings in the front half-disc (the
+shipped log map), 360 = twice their bearings, the whole disc (`logmap360`, see `row_sectors`)."""
+
+
+def row_sectors(span: int = 180) -> np.ndarray:
     """``(POLAR_ROWS,)`` int: the sector shown on each source row, -1 for the rear half.
 
-    Row j has screen angle ``phi_j = 2 pi j / POLAR_ROWS`` (clockwise from the right), i.e. bearing
-    ``beta_j = 3 pi / 2 - phi_j``; it shows the sector containing ``beta_j`` (half-open sectors
-    ``[-pi/2 + s pi/48, -pi/2 + (s+1) pi/48)``), computed in exact integer arithmetic.
+    Row j has screen angle ``phi_j = 2 pi j / POLAR_ROWS`` (clockwise from the right).
+    span 180: bearing ``beta_j = 3 pi / 2 - phi_j``; the row shows the sector containing ``beta_j``
+    (half-open sectors ``[-pi/2 + s pi/48, -pi/2 + (s+1) pi/48)``), the rear rows -1.
+    span 360: ``phi = 3 pi / 2 - 2 beta`` (mod 2 pi), so each sector fills 7.5 degrees of image angle,
+    the heading is still up and the robot's left on the image's left, and its right (sector 0) and left
+    (sector 47) meet at the bottom; no row is -1. This is what ``cv2.warpPolar`` does to a 48-row sector
+    x ring source (48 rows = 360 degrees), rotated so that the heading is up. Exact integer arithmetic.
     """
     m = ANGULAR_OVERSAMPLE
     j = np.arange(POLAR_ROWS)
+    if span == 360:
+        return ((5 * POLAR_ROWS // 4 - j) // (2 * m)) % N_SECTORS
+    if span != 180:
+        raise ValueError(f"span must be one of {SPANS} degrees, got {span!r}")
     j = np.where(j == 0, POLAR_ROWS, j)  # row 0 is phi = 2 pi, bearing -pi/2: sector 0
     s = (POLAR_ROWS - j) // m
     return np.where(s < N_SECTORS, s, -1)
 
 
-def polar_image(rings: np.ndarray) -> np.ndarray:
+def polar_image(rings: np.ndarray, span: int = 180) -> np.ndarray:
     """Ring images ``(N, 48, 48)`` (sector x ring) -> warpPolar sources ``(N, POLAR_ROWS, 48)`` float32.
 
-    Rows follow OpenCV's angle convention (see `row_sectors`); rear rows are 0.5.
+    Rows follow OpenCV's angle convention (see `row_sectors`, `span` in degrees); rear rows are 0.5.
     """
     rings = np.asarray(rings, dtype=np.float32)
-    rs = row_sectors()
+    rs = row_sectors(span)
     out = rings[:, np.maximum(rs, 0), :]
     out[:, rs < 0, :] = UNKNOWN
     return out
 
 
-def log_map_warppolar(rings: np.ndarray) -> np.ndarray:
+def log_map_warppolar(rings: np.ndarray, span: int = 180) -> np.ndarray:
     """Reference path: `polar_image` then one ``cv2.warpPolar`` call per robot (exact call in the module
     docstring). ``(N, 48, 48)`` rings -> ``(N, 48, 48)`` float32 log maps. Slower than `rings_to_log_map`,
     which equals it exactly; kept for tests, figures and the benchmark.
     """
-    src = polar_image(rings) - np.float32(UNKNOWN)
+    src = polar_image(rings, span) - np.float32(UNKNOWN)
     out = np.empty((src.shape[0], MAP_SIZE, MAP_SIZE), dtype=np.float32)
     for n in range(src.shape[0]):
         out[n] = cv2.warpPolar(src[n], (MAP_SIZE, MAP_SIZE), CENTER, MAX_RADIUS, WARP_FLAGS)
@@ -108,8 +121,8 @@ def log_map_warppolar(rings: np.ndarray) -> np.ndarray:
     return out
 
 
-@lru_cache(maxsize=1)
-def _table() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+@lru_cache(maxsize=len(SPANS))
+def _table(span: int = 180) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Derive pixel -> (sector, ring) by warping an index image with the same warpPolar call."""
     idx = np.arange(1, POLAR_ROWS * N_RINGS + 1, dtype=np.float32).reshape(POLAR_ROWS, N_RINGS)
     warped = cv2.warpPolar(idx, (MAP_SIZE, MAP_SIZE), CENTER, MAX_RADIUS, WARP_FLAGS)
@@ -118,7 +131,7 @@ def _table() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         raise RuntimeError("warpPolar did not sample the index image at whole pixels")
     row = np.where(code >= 0, code // N_RINGS, 0)
     ring = np.where(code >= 0, code % N_RINGS, -1)
-    sector = np.where(code >= 0, row_sectors()[row], -1)
+    sector = np.where(code >= 0, row_sectors(span)[row], -1)
     fixed = (sector < 0) | (ring < 0)
     sector = np.where(fixed, -1, sector)
     ring = np.where(fixed, -1, ring)
@@ -129,9 +142,9 @@ def _table() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return sector, ring, src
 
 
-def pixel_sector_ring() -> tuple[np.ndarray, np.ndarray]:
+def pixel_sector_ring(span: int = 180) -> tuple[np.ndarray, np.ndarray]:
     """The lookup table: ``(48, 48)`` int arrays (sector, ring) shown by each pixel, -1 where 0.5."""
-    sector, ring, _ = _table()
+    sector, ring, _ = _table(span)
     return sector, ring
 
 
@@ -144,14 +157,14 @@ def pixel_geometry() -> tuple[np.ndarray, np.ndarray]:
     return np.arctan2(y, x), np.hypot(x, y)
 
 
-def _apply_table(rings: np.ndarray, fill) -> np.ndarray:
+def _apply_table(rings: np.ndarray, fill, span: int = 180) -> np.ndarray:
     n = rings.shape[0]
     if rings.shape[1:] != (N_SECTORS, N_RINGS):
         raise ValueError(f"rings must be (N, {N_SECTORS}, {N_RINGS}), got shape {rings.shape}")
     flat = np.empty((n, N_SECTORS * N_RINGS + 1), dtype=rings.dtype)
     flat[:, :-1] = rings.reshape(n, N_SECTORS * N_RINGS)
     flat[:, -1] = fill
-    return flat.take(_table()[2], axis=1).reshape(n, MAP_SIZE, MAP_SIZE)
+    return flat.take(_table(span)[2], axis=1).reshape(n, MAP_SIZE, MAP_SIZE)
 
 
 def pixel_points(max_range: float = MAX_RANGE) -> np.ndarray:
@@ -169,10 +182,10 @@ def pixel_points(max_range: float = MAX_RANGE) -> np.ndarray:
     return np.stack([dist * np.cos(beta), dist * np.sin(beta)], axis=-1)
 
 
-def rings_to_log_map(rings: np.ndarray) -> np.ndarray:
+def rings_to_log_map(rings: np.ndarray, span: int = 180) -> np.ndarray:
     """Warp ring images ``(N, 48, 48)`` (sector x ring, any float values) to ``(N, 48, 48)`` float32 log
-    maps with the lookup table; equals `log_map_warppolar` exactly."""
-    return _apply_table(np.asarray(rings, dtype=np.float32), UNKNOWN)
+    maps with the lookup table; equals `log_map_warppolar` (same `span`) exactly."""
+    return _apply_table(np.asarray(rings, dtype=np.float32), UNKNOWN, span)
 
 
 def log_map(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
@@ -193,6 +206,19 @@ def log_map(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
 def log_map_codes(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
     """`log_map` as uint8 codes (0 free, 1 obstacle, 2 unknown), ``(N, 48, 48)``, for compact buffers."""
     return _apply_table(ring_image_codes(scans, max_range), np.uint8(CODE_UNKNOWN))
+
+
+def log_map_360(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
+    """`log_map` with the 48 sectors spread over the whole disc (span 360, `row_sectors`): the
+    `logmap360` trial, ``(N, 960)`` metres -> ``(N, 48, 48)`` float32. Every pixel shows a (sector, ring)
+    cell, so each sector has about twice the front half-disc's pixels; bearings are drawn at twice their
+    angle."""
+    return _apply_table(ring_image(scans, max_range), UNKNOWN, 360)
+
+
+def log_map_360_codes(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
+    """`log_map_360` as uint8 codes (0 free, 1 obstacle, 2 unknown), ``(N, 48, 48)``."""
+    return _apply_table(ring_image_codes(scans, max_range), np.uint8(CODE_UNKNOWN), 360)
 
 
 def ring_image(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
