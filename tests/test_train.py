@@ -322,6 +322,15 @@ def test_shipped_configs_share_every_training_choice():
     shared = {k: v for k, v in dumps[0].items() if k not in per_combo}
     for d in dumps[1:]:
         assert {k: v for k, v in d.items() if k not in per_combo} == shared, d["name"]
+    # and within a combination every method trains on the same worlds, curriculum and test
+    by_combo: dict[str, list[dict]] = {}
+    for d in dumps:
+        by_combo.setdefault(d["name"].split("-")[-1], []).append(d)
+    assert sorted(by_combo) == ["comb1", "comb2"] and all(len(ds) == 4 for ds in by_combo.values())
+    for combo, ds in by_combo.items():
+        for d in ds[1:]:
+            for key in ("scenarios", "curriculum", "eval_scenarios"):
+                assert d[key] == ds[0][key], (combo, d["name"], key)
     assert shared["lr_step_epoch"] == 60 and shared["lr_step_factor"] == 0.25  # session 11's adoption
 
 
