@@ -23,6 +23,12 @@ sampling shifts the sector edges by only half a row (3.75 / (2 m) = 0.375 degree
 instead of half a sector (1.875 degrees with one row per sector).
 The constant border (0 after the -0.5 shift, i.e. 0.5) fills pixels outside the disc.
 
+`log_map_360` (the `logmap360` trial, session 19) is the other reading of the paper's sentence: the same
+call on a source whose rows spread the 48 sectors over the whole circle (``span=360`` in `row_sectors`,
+`polar_image`, `pixel_sector_ring`), as ``cv2.warpPolar`` does with a 48-row sector x ring image. Each
+sector then covers 7.5 degrees of image angle and every pixel of the disc shows a cell (1,780 pixels
+against 890). The shipped `log_map` keeps the true bearings.
+
 INTER_NEAREST, not LINEAR: every pixel keeps one of the three map values (so maps store as uint8
 codes 0/1/2 and the warp is an exact lookup table), and a one-ring obstacle is not blurred to 0.75 /
 0.25 against its free and unknown neighbours.
@@ -83,7 +89,8 @@ def row_sectors(span: int = 180) -> np.ndarray:
     span 360: ``phi = 3 pi / 2 - 2 beta`` (mod 2 pi), so each sector fills 7.5 degrees of image angle,
     the heading is still up and the robot's left on the image's left, and its right (sector 0) and left
     (sector 47) meet at the bottom; no row is -1. This is what ``cv2.warpPolar`` does to a 48-row sector
-    x ring source (48 rows = 360 degrees), rotated so that the heading is up. Exact integer arithmetic.
+    x ring source (48 rows = 360 degrees), rotated so that the heading is up, with the sector edges off
+    by half a source row (0.375 degrees of image angle) instead of half a sector. Exact integer arithmetic.
     """
     m = ANGULAR_OVERSAMPLE
     j = np.arange(POLAR_ROWS)
