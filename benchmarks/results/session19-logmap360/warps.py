@@ -22,7 +22,10 @@ HERE = Path(__file__).resolve().parent
 
 def near_table() -> str:
     bounds = ring_bounds()
-    rows = ["| ring | distance (m) | log map: pixels / sectors | logmap360: pixels / sectors |", "|---|---|---|---|"]
+    rows = [
+        "| ring | distance (m) | log map: pixels / sectors | logmap360: pixels / sectors |",
+        "|---|---|---|---|",
+    ]
     tables = [pixel_sector_ring(180), pixel_sector_ring(360)]
     for k in range(48):
         if not 0.13 <= bounds[k] < 1.0:
@@ -66,7 +69,9 @@ def main() -> None:
         ax.set_yticks([])
     axes[2].set_xlabel("sector (the robot's left on the left)")
     axes[2].set_ylabel("ring (near at the bottom)")
-    fig.suptitle(f"env_a_narrow, seed {args.seed}, robot {args.robot}: 1 obstacle (black), 0 free, 0.5 unknown")
+    fig.suptitle(
+        f"env_a_narrow, seed {args.seed}, robot {args.robot}: 1 obstacle (black), 0 free, 0.5 unknown"
+    )
     fig.tight_layout()
     fig.savefig(HERE / "warps.png", dpi=110)
     print(f"\nwrote {HERE / 'warps.png'}")

@@ -220,7 +220,7 @@ def log_map_360(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
     `logmap360` trial, ``(N, 960)`` metres -> ``(N, 48, 48)`` float32. Every pixel shows a (sector, ring)
     cell, so each sector has about twice the front half-disc's pixels; bearings are drawn at twice their
     angle."""
-    return _apply_table(ring_image(scans, max_range), UNKNOWN, 360)
+    return rings_to_log_map(ring_image(scans, max_range), 360)
 
 
 def log_map_360_codes(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
