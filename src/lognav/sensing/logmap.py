@@ -129,7 +129,7 @@ def log_map_warppolar(rings: np.ndarray, span: int = 180) -> np.ndarray:
 
 
 @lru_cache(maxsize=len(SPANS))
-def _table(span: int = 180) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _table(span: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Derive pixel -> (sector, ring) by warping an index image with the same warpPolar call."""
     idx = np.arange(1, POLAR_ROWS * N_RINGS + 1, dtype=np.float32).reshape(POLAR_ROWS, N_RINGS)
     warped = cv2.warpPolar(idx, (MAP_SIZE, MAP_SIZE), CENTER, MAX_RADIUS, WARP_FLAGS)
