@@ -4,13 +4,13 @@
 name: sensor-comb2
 method: sensor
 scenarios:
-  - {scenario: crowd_walls, worlds: 2}   # crowd + 3 random wall pieces (session 6)
-  - {scenario: narrow, worlds: 2}
+  - {scenario: crowd_walls, worlds: 1}   # crowd + 3 random wall pieces (session 6)
+  - {scenario: narrow, worlds: 3}         # session 19: 3 of the 4 worlds are the channel (69 % of robot-steps)
 curriculum:                 # stage 1: near goals; stage 2 (from switch_epoch): the full scenarios
   switch_epoch: 60
   early:
-    - {scenario: crowd_near, worlds: 2}
-    - {scenario: narrow_near, worlds: 2}
+    - {scenario: crowd_near, worlds: 1}
+    - {scenario: narrow_near, worlds: 3}
 respawn: true
 pretrain: {samples: 40000, epochs: 12, critic_epochs: 10}   # ORCA imitation warm start, then 10 critic-only epochs
 seed: 0
