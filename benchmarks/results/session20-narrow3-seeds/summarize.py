@@ -1,0 +1,69 @@
+"""Env. a over seed draws of the four Comb2 methods under the `narrow3` recipe (session 20).
+
+Usage (repository root): python benchmarks/results/session20-narrow3-seeds/summarize.py
+Seed 0 of every method is the shipped model (`results/table2/table2.json`, sampled). The log map's seeds
+1 and 2 are session 19's rule runs (`../session19-logmap360/narrow3-comb2_s{1,2}/eval_sampled_50ep.json`);
+the other methods' are this session's (`<method>_s<S>.sampled.json`, from `lognav train --config
+configs/<method>-comb2.yaml --seed S` and `lognav eval --policy best.pt --scenario env_a_crowd env_a_narrow
+--episodes 50 --sampled --json`). All trained and evaluated on the same Intel Xeon.
+Env. a pools the two halves over robot-episodes, as Table II does.
+"""
+
+import json
+import statistics
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[2]
+METHODS = {
+    "sensor": "sensor-level",
+    "gridmap": "map-based",
+    "angular": "angular map",
+    "logmap": "logarithmic map",
+}
+HALVES = ("env_a_crowd", "env_a_narrow")
+
+
+def pooled(rows: dict) -> tuple[float, float, float]:
+    """(Env. a, crowd, narrow) Ar from {scenario: row} with Ar and n_robot_episodes."""
+    n = sum(rows[h]["n_robot_episodes"] for h in HALVES)
+    a = sum(rows[h]["Ar"] * rows[h]["n_robot_episodes"] for h in HALVES) / n
+    return a, rows["env_a_crowd"]["Ar"], rows["env_a_narrow"]["Ar"]
+
+
+def draws(method: str) -> dict[int, tuple[float, float, float]]:
+    """{seed: (Env. a, crowd, narrow)} for the seeds measured so far."""
+    table = json.loads((ROOT / "results/table2/table2.json").read_text())["rows"]
+    out = {0: pooled({r["scenario"]: r for r in table if r["method"] == METHODS[method]})}
+    for seed in (1, 2):
+        if method == "logmap":
+            path = (
+                ROOT / f"benchmarks/results/session19-logmap360/narrow3-comb2_s{seed}/eval_sampled_50ep.json"
+            )
+        else:
+            path = HERE / f"{method}_s{seed}.sampled.json"
+        if path.is_file():
+            out[seed] = pooled(json.loads(path.read_text()))
+    return out
+
+
+def main() -> None:
+    print(
+        "| method | seed 0 (shipped) | seed 1 | seed 2 | mean (sd) | crowd half, mean | narrow half, mean |"
+    )
+    print("|---|---|---|---|---|---|---|")
+    for method in ("logmap", "sensor", "angular", "gridmap"):
+        d = draws(method)
+        cells = [f"{d[s][0]:.3f}" if s in d else "-" for s in (0, 1, 2)]
+        env_a = [v[0] for v in d.values()]
+        sd = f"{statistics.stdev(env_a):.3f}" if len(env_a) > 1 else "-"
+        crowd = statistics.mean(v[1] for v in d.values())
+        narrow = statistics.mean(v[2] for v in d.values())
+        print(
+            f"| {METHODS[method]} | {' | '.join(cells)} | {statistics.mean(env_a):.3f} ({sd}) "
+            f"| {crowd:.3f} | {narrow:.3f} |"
+        )
+
+
+if __name__ == "__main__":
+    main()
