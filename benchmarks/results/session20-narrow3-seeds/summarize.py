@@ -13,28 +13,24 @@ import json
 import statistics
 from pathlib import Path
 
+from lognav.eval.paper import ENVS, METHOD_LABELS
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
-METHODS = {
-    "sensor": "sensor-level",
-    "gridmap": "map-based",
-    "angular": "angular map",
-    "logmap": "logarithmic map",
-}
-HALVES = ("env_a_crowd", "env_a_narrow")
+HALVES = ENVS["a"]["scenarios"]  # env_a_crowd, env_a_narrow
 
 
 def pooled(rows: dict) -> tuple[float, float, float]:
-    """(Env. a, crowd, narrow) Ar from {scenario: row} with Ar and n_robot_episodes."""
-    n = sum(rows[h]["n_robot_episodes"] for h in HALVES)
-    a = sum(rows[h]["Ar"] * rows[h]["n_robot_episodes"] for h in HALVES) / n
-    return a, rows["env_a_crowd"]["Ar"], rows["env_a_narrow"]["Ar"]
+    """(Env. a, crowd, narrow) Ar from {scenario: metrics}; Env. a over both halves' robot-episodes, as
+    `lognav reproduce` pools it."""
+    env_a = sum(rows[h]["n_arrived"] for h in HALVES) / sum(rows[h]["n_robot_episodes"] for h in HALVES)
+    return env_a, rows["env_a_crowd"]["Ar"], rows["env_a_narrow"]["Ar"]
 
 
 def draws(method: str) -> dict[int, tuple[float, float, float]]:
     """{seed: (Env. a, crowd, narrow)} for the seeds measured so far."""
     table = json.loads((ROOT / "results/table2/table2.json").read_text())["rows"]
-    out = {0: pooled({r["scenario"]: r for r in table if r["method"] == METHODS[method]})}
+    out = {0: pooled({r["scenario"]: r for r in table if r["method"] == METHOD_LABELS[method]})}
     for seed in (1, 2):
         if method == "logmap":
             path = (
@@ -60,7 +56,7 @@ def main() -> None:
         crowd = statistics.mean(v[1] for v in d.values())
         narrow = statistics.mean(v[2] for v in d.values())
         print(
-            f"| {METHODS[method]} | {' | '.join(cells)} | {statistics.mean(env_a):.3f} ({sd}) "
+            f"| {METHOD_LABELS[method]} | {' | '.join(cells)} | {statistics.mean(env_a):.3f} ({sd}) "
             f"| {crowd:.3f} | {narrow:.3f} |"
         )
 
