@@ -65,7 +65,9 @@ def scene_world(world_factory):
 
 
 # -- export ------------------------------------------------------------------------------------------
-@pytest.mark.parametrize("method", ["logmap", "logpolar", "logmap360", "gridmap", "sensor", "angular"])
+@pytest.mark.parametrize(
+    "method", ["logmap", "logpolar", "logmap360", "logmapmax", "gridmap", "sensor", "angular"]
+)
 def test_onnx_matches_torch(tmp_path, method):
     model = _model(method, seed=1)
     r = export_onnx(model, tmp_path / f"{method}.onnx")

@@ -442,7 +442,7 @@ def test_goal_features_invert(pose, goal):
 
 
 def test_registry_shapes_dtypes_and_spaces():
-    assert set(ENCODERS) == {"logmap", "logpolar", "logmap360", "gridmap", "sensor", "angular"}
+    assert set(ENCODERS) == {"logmap", "logpolar", "logmap360", "logmapmax", "gridmap", "sensor", "angular"}
     scans = random_scans(4)
     for name, enc in ENCODERS.items():
         assert enc.name == name
@@ -464,7 +464,9 @@ def test_registry_shapes_dtypes_and_spaces():
         get_encoder("nope")
 
 
-@pytest.mark.parametrize("method", ["logmap", "logpolar", "logmap360", "gridmap", "sensor", "angular"])
+@pytest.mark.parametrize(
+    "method", ["logmap", "logpolar", "logmap360", "logmapmax", "gridmap", "sensor", "angular"]
+)
 def test_observation_builder(method):
     n = 3
     ob = ObservationBuilder(method, n_robots=n)

@@ -16,7 +16,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-MAP_METHODS = ("logmap", "logpolar", "logmap360", "gridmap")
+MAP_METHODS = ("logmap", "logpolar", "logmap360", "logmapmax", "gridmap")
 RANGE_METHODS = ("sensor", "angular")
 METHODS = MAP_METHODS + RANGE_METHODS
 GOAL_SCALE = torch.tensor([1 / 5.0, 1 / 5.0, 1 / 3.14159265])

@@ -10,7 +10,16 @@ from gymnasium import spaces
 
 from ._conventions import MAP_SIZE, N_BEAMS, N_RINGS, N_SECTORS
 from .gridmap import grid_map, grid_map_codes
-from .logmap import log_map, log_map_360, log_map_360_codes, log_map_codes, ring_image, ring_image_codes
+from .logmap import (
+    log_map,
+    log_map_360,
+    log_map_360_codes,
+    log_map_codes,
+    log_map_max,
+    log_map_max_codes,
+    ring_image,
+    ring_image_codes,
+)
 from .scan import angular, raw
 from .stack import FrameStack, goal_features
 
@@ -71,6 +80,14 @@ ENCODERS: dict[str, Encoder] = {
         description="trial (ours): the log map with the 48 sectors spread over the whole disc (warpPolar's 360 deg)",
         is_map=True,
     ),
+    "logmapmax": Encoder(
+        name="logmapmax",
+        frame_shape=(MAP_SIZE, MAP_SIZE),
+        encode=log_map_max,
+        encode_codes=log_map_max_codes,
+        description="trial (ours): the log map with each pixel the max over every cell it overlaps",
+        is_map=True,
+    ),
     "gridmap": Encoder(
         name="gridmap",
         frame_shape=(MAP_SIZE, MAP_SIZE),
@@ -89,7 +106,8 @@ ENCODERS: dict[str, Encoder] = {
         description="48 down-sampled ranges, normalised",
     ),
 }
-"""Observation methods by name: ``logmap``, ``logpolar`` and ``logmap360`` (our ablation and trial), ``gridmap``,
+"""Observation methods by name: ``logmap``, ``logpolar``, ``logmap360`` and ``logmapmax`` (our ablation and
+trials), ``gridmap``,
 ``sensor``, ``angular``."""
 
 

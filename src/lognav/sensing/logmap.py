@@ -56,7 +56,16 @@ from functools import lru_cache
 import cv2
 import numpy as np
 
-from ._conventions import CODE_UNKNOWN, MAP_SIZE, MAX_RANGE, N_RINGS, N_SECTORS, UNKNOWN
+from ._conventions import (
+    CODE_FREE,
+    CODE_OBSTACLE,
+    CODE_UNKNOWN,
+    MAP_SIZE,
+    MAX_RANGE,
+    N_RINGS,
+    N_SECTORS,
+    UNKNOWN,
+)
 from .scan import downsample, log_polar_ring_codes, log_polar_rings
 
 ANGULAR_OVERSAMPLE = 5
@@ -226,6 +235,102 @@ def log_map_360(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
 def log_map_360_codes(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
     """`log_map_360` as uint8 codes (0 free, 1 obstacle, 2 unknown), ``(N, 48, 48)``."""
     return _apply_table(ring_image_codes(scans, max_range), np.uint8(CODE_UNKNOWN), 360)
+
+
+CELL_SAMPLES = (16, 8)
+"""Sample points per (sector, ring) cell, (bearings, radii), that `pixel_cells` maps to pixels."""
+
+
+@lru_cache(maxsize=1)
+def _cover_table() -> np.ndarray:
+    """``(48 * 48, K)`` int64: for each pixel (row-major), flat ring-image indices (sentinel 2304 = 0.5)
+    of the cell `log_map` shows there and of every cell whose area overlaps the pixel, padded with the
+    first entry (a repeat changes no max)."""
+    n_b, n_r = CELL_SAMPLES
+    s, k = np.mgrid[0:N_SECTORS, 0:N_RINGS]
+    tb = (np.arange(n_b) + 0.5) / n_b
+    tr = (np.arange(n_r) + 0.5) / n_r
+    # sector s: bearings [-pi/2 + s pi/48, -pi/2 + (s + 1) pi/48); ring k: radii [0.5 k - 0.25, 0.5 k + 0.25)
+    # px, the interval whose centre the nearest-sample warp reads (ring 0 starts at the robot)
+    beta = -np.pi / 2 + (s[..., None, None] + tb[:, None]) * (np.pi / N_SECTORS)
+    lo = np.maximum(0.5 * k - 0.25, 0.0)[..., None, None]
+    hi = (0.5 * k + 0.25)[..., None, None]
+    rho = lo + (hi - lo) * tr[None, :]
+    x, y = rho * np.cos(beta), rho * np.sin(beta)  # px ahead, px left of the robot
+    i = np.clip(np.floor(CENTER[1] + 0.5 - x), 0, MAP_SIZE - 1).astype(np.int64)
+    j = np.clip(np.floor(CENTER[0] + 0.5 - y), 0, MAP_SIZE - 1).astype(np.int64)
+    pix = (i * MAP_SIZE + j).reshape(N_SECTORS * N_RINGS, -1)
+    cell = np.repeat(np.arange(N_SECTORS * N_RINGS), pix.shape[1])
+    pairs = np.unique(np.stack([pix.reshape(-1), cell]), axis=1)
+    nearest = _table(180)[2]
+    per_pixel: list[list[int]] = [[int(nearest[p])] for p in range(MAP_SIZE * MAP_SIZE)]
+    for p, c in pairs.T:
+        if c != per_pixel[p][0]:
+            per_pixel[p].append(int(c))
+    width = max(len(c) for c in per_pixel)
+    out = np.array([c + [c[0]] * (width - len(c)) for c in per_pixel], dtype=np.int64)
+    out.setflags(write=False)
+    return out
+
+
+def pixel_cells() -> list[np.ndarray]:
+    """For each pixel (row-major, 48 * 48 entries): the flat ring-image indices ``sector * 48 + ring``
+    that `log_map_max` takes the max over (the nearest-sample cell first; 2304 stands for 0.5)."""
+    return [np.unique(row) for row in _cover_table()]
+
+
+_RANK_OF_CODE = np.array([0, 2, 1], dtype=np.uint8)  # free 0 < unknown 1 < obstacle 2, as 0 < 0.5 < 1
+_CODE_OF_RANK = np.array([CODE_FREE, CODE_UNKNOWN, CODE_OBSTACLE], dtype=np.uint8)
+
+
+def _max_over_cells(rings: np.ndarray, fill) -> np.ndarray:
+    n = rings.shape[0]
+    if rings.shape[1:] != (N_SECTORS, N_RINGS):
+        raise ValueError(f"rings must be (N, {N_SECTORS}, {N_RINGS}), got shape {rings.shape}")
+    flat = np.empty((n, N_SECTORS * N_RINGS + 1), dtype=rings.dtype)
+    flat[:, :-1] = rings.reshape(n, N_SECTORS * N_RINGS)
+    flat[:, -1] = fill
+    out = np.empty((n, MAP_SIZE * MAP_SIZE), dtype=rings.dtype)
+    for pixels, table in _cover_buckets():
+        out[:, pixels] = flat[:, table].max(axis=2)
+    return out.reshape(n, MAP_SIZE, MAP_SIZE)
+
+
+@lru_cache(maxsize=1)
+def _cover_buckets() -> tuple[tuple[np.ndarray, np.ndarray], ...]:
+    """`_cover_table` split by the number of cells per pixel (1, <= 8, <= 16, more), each bucket padded
+    only to its own width: ((pixels,), (pixels, width)) pairs. 67 % of the pixels cover one cell; the
+    split makes `log_map_max` about 4x faster than one 76-wide gather."""
+    table = _cover_table()
+    count = np.array([len(np.unique(row)) for row in table])
+    buckets = []
+    for lo, hi in ((0, 1), (1, 8), (8, 16), (16, table.shape[1])):
+        pixels = np.flatnonzero((count > lo) & (count <= hi))
+        if pixels.size:
+            sub = np.ascontiguousarray(table[pixels, :hi])
+            pixels.setflags(write=False)
+            sub.setflags(write=False)
+            buckets.append((pixels, sub))
+    return tuple(buckets)
+
+
+def log_map_max(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
+    """The `logmapmax` trial (session 21): `log_map`'s layout, but each pixel shows the max of the
+    values (0 free < 0.5 unknown < 1 obstacle) of every (sector, ring) cell whose area overlaps it, and
+    of the cell `log_map` shows there. ``(N, 960)`` metres -> ``(N, 48, 48)`` float32.
+
+    The nearest-sample warp shows 834 of the 2,304 cells, and only 4 % of the cells within 0.28 m and
+    15 % within 0.28-0.63 m, so a near obstacle is often drawn by no pixel (docs/decisions.md, session
+    21). Here every obstacle cell lights at least one pixel; a pixel is free only if all it covers is
+    free. Where `log_map` shows obstacle, so does this map (max includes its cell).
+    """
+    return _max_over_cells(ring_image(scans, max_range), UNKNOWN)
+
+
+def log_map_max_codes(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
+    """`log_map_max` as uint8 codes (0 free, 1 obstacle, 2 unknown), ``(N, 48, 48)``."""
+    ranks = _RANK_OF_CODE[ring_image_codes(scans, max_range)]
+    return _CODE_OF_RANK[_max_over_cells(ranks, _RANK_OF_CODE[CODE_UNKNOWN])]
 
 
 def ring_image(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
