@@ -339,6 +339,69 @@ def test_misses_mark_nothing_in_the_log_map():
     assert np.all(img[:, sector >= 0] == 0.0) and np.all(img[:, sector < 0] == 0.5)
 
 
+# ---------------------------------------------------------------- logmapmax (session 21 trial)
+
+HALF_DIAGONAL = math.sqrt(0.5) + 1e-9
+"""Half a pixel's diagonal (px): how far inside a pixel a covered cell can reach from its centre."""
+
+
+@settings(derandomize=True, max_examples=25, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_max_warp_is_the_max_over_the_cells_each_pixel_covers(seed):
+    """`log_map_max` = per pixel the max of its covered cells' ring values; never below `log_map` (its
+    nearest cell is one of them); the codes path agrees; only the three map values appear."""
+    scans = random_scans(seed)
+    rings = logmap_mod.ring_image(scans).reshape(len(scans), -1)
+    rings = np.concatenate([rings, np.full((len(scans), 1), 0.5, np.float32)], axis=1)
+    maxed = logmap_mod.log_map_max(scans)
+    cells = logmap_mod.pixel_cells()
+    want = np.stack([[rings[n, c].max() for c in cells] for n in range(len(scans))]).reshape(maxed.shape)
+    np.testing.assert_array_equal(maxed, want)
+    assert np.all(maxed >= log_map(scans))
+    np.testing.assert_array_equal(from_codes(logmap_mod.log_map_max_codes(scans)), maxed)
+    assert set(np.unique(maxed)) <= {0.0, 0.5, 1.0}
+
+
+def test_max_warp_draws_every_cell_and_keeps_the_layout():
+    """Every (sector, ring) cell overlaps some pixel; the cells a pixel covers lie near its bearing and
+    radius (within a pixel's reach); the rear half and the corners stay 0.5 for any scan."""
+    cells = logmap_mod.pixel_cells()
+    drawn = np.unique(np.concatenate(cells))
+    np.testing.assert_array_equal(drawn, np.arange(48 * 48 + 1))  # 2304 cells + the 0.5 sentinel
+    beta, rho = pixel_geometry()
+    for p, c in enumerate(cells):
+        c = c[c < 48 * 48]
+        s, k = c // 48, c % 48
+        b, r = beta.flat[p], rho.flat[p]
+        assert np.all(np.abs(0.5 * k - r) <= 0.25 + HALF_DIAGONAL)  # the ring's band reaches into the pixel
+        centre = -np.pi / 2 + (s + 0.5) * SECTOR
+        assert np.all(np.abs(np.sin(centre - b)) * r <= HALF_DIAGONAL + SECTOR * r)
+    walls = np.full((1, 960), 0.3, np.float32)  # an obstacle 0.3 m away in every direction
+    img = logmap_mod.log_map_max(walls)[0]
+    sector, _ = pixel_sector_ring()
+    _, rho = pixel_geometry()
+    assert np.all(img[(sector < 0) & (rho > 1.5)] == 0.5)
+
+
+@pytest.mark.parametrize("s, d", [(3, 0.25), (11, 0.4), (24, 0.6), (40, 1.0), (47, 3.0)])
+def test_max_warp_shows_a_near_obstacle_the_nearest_warp_drops(s, d):
+    """One sector's obstacle lights at least one pixel at its bearing and ring in `log_map_max`, whether
+    or not `log_map` has a pixel for that cell; the rest of a miss scan stays free."""
+    scan = np.full((1, 960), 6.0, np.float32)
+    scan[0, 20 * s : 20 * s + 20] = d
+    k = int(ring_index(np.array([d]))[0])
+    img = logmap_mod.log_map_max(scan)[0]
+    lit = img == 1.0
+    assert lit.any()
+    beta, rho = pixel_geometry()
+    centre = -np.pi / 2 + (s + 0.5) * SECTOR
+    assert np.all(np.abs(rho[lit] - k / 2) <= 0.25 + HALF_DIAGONAL)
+    assert np.all(np.abs(np.sin(beta[lit] - centre)) * rho[lit] <= HALF_DIAGONAL + SECTOR * rho[lit])
+    # a pixel that covers neither sector s nor the 0.5 sentinel shows only misses: free
+    other = np.array([not np.any((c // 48 == s) | (c == 48 * 48)) for c in logmap_mod.pixel_cells()])
+    assert other.sum() > 800 and np.all(img.ravel()[other] == 0.0)
+
+
 # ---------------------------------------------------------------- codes
 
 
