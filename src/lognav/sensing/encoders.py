@@ -55,46 +55,35 @@ class Encoder:
         )
 
 
+def _map_encoder(
+    name: str, encode, encode_codes, description: str, frame_shape=(MAP_SIZE, MAP_SIZE)
+) -> Encoder:
+    return Encoder(name, frame_shape, encode, encode_codes, description, is_map=True)
+
+
 ENCODERS: dict[str, Encoder] = {
-    "logmap": Encoder(
-        name="logmap",
-        frame_shape=(MAP_SIZE, MAP_SIZE),
-        encode=log_map,
-        encode_codes=log_map_codes,
-        description="logarithmic map (the paper's method)",
-        is_map=True,
-    ),
-    "logpolar": Encoder(
-        name="logpolar",
+    "logmap": _map_encoder("logmap", log_map, log_map_codes, "logarithmic map (the paper's method)"),
+    "logpolar": _map_encoder(
+        "logpolar",
+        ring_image,
+        ring_image_codes,
+        "ablation (ours): the log map's sector x ring image, before the Cartesian warp",
         frame_shape=(N_SECTORS, N_RINGS),
-        encode=ring_image,
-        encode_codes=ring_image_codes,
-        description="ablation (ours): the log map's sector x ring image, before the Cartesian warp",
-        is_map=True,
     ),
-    "logmap360": Encoder(
-        name="logmap360",
-        frame_shape=(MAP_SIZE, MAP_SIZE),
-        encode=log_map_360,
-        encode_codes=log_map_360_codes,
-        description="trial (ours): the log map with the 48 sectors spread over the whole disc (warpPolar's 360 deg)",
-        is_map=True,
+    "logmap360": _map_encoder(
+        "logmap360",
+        log_map_360,
+        log_map_360_codes,
+        "trial (ours): the log map with the 48 sectors spread over the whole disc (warpPolar's 360 deg)",
     ),
-    "logmapmax": Encoder(
-        name="logmapmax",
-        frame_shape=(MAP_SIZE, MAP_SIZE),
-        encode=log_map_max,
-        encode_codes=log_map_max_codes,
-        description="trial (ours): the log map with each pixel the max over every cell it overlaps",
-        is_map=True,
+    "logmapmax": _map_encoder(
+        "logmapmax",
+        log_map_max,
+        log_map_max_codes,
+        "trial (ours): the log map with each pixel the max over every cell it overlaps",
     ),
-    "gridmap": Encoder(
-        name="gridmap",
-        frame_shape=(MAP_SIZE, MAP_SIZE),
-        encode=grid_map,
-        encode_codes=grid_map_codes,
-        description="6 m egocentric grid map (map-based baseline, Chen et al.)",
-        is_map=True,
+    "gridmap": _map_encoder(
+        "gridmap", grid_map, grid_map_codes, "6 m egocentric grid map (map-based baseline, Chen et al.)"
     ),
     "sensor": Encoder(
         name="sensor", frame_shape=(N_BEAMS,), encode=raw, description="raw normalised scan (Fan et al.)"

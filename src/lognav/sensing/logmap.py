@@ -173,14 +173,21 @@ def pixel_geometry() -> tuple[np.ndarray, np.ndarray]:
     return np.arctan2(y, x), np.hypot(x, y)
 
 
-def _apply_table(rings: np.ndarray, fill, span: int = 180) -> np.ndarray:
+def _flat_with_sentinel(rings: np.ndarray, fill) -> np.ndarray:
+    """``(N, 48, 48)`` ring images -> ``(N, 48 * 48 + 1)``: the cells row-major, then ``fill`` (the value
+    the tables' sentinel index 2304 reads, 0.5 or its code)."""
     n = rings.shape[0]
     if rings.shape[1:] != (N_SECTORS, N_RINGS):
         raise ValueError(f"rings must be (N, {N_SECTORS}, {N_RINGS}), got shape {rings.shape}")
     flat = np.empty((n, N_SECTORS * N_RINGS + 1), dtype=rings.dtype)
     flat[:, :-1] = rings.reshape(n, N_SECTORS * N_RINGS)
     flat[:, -1] = fill
-    return flat.take(_table(span)[2], axis=1).reshape(n, MAP_SIZE, MAP_SIZE)
+    return flat
+
+
+def _apply_table(rings: np.ndarray, fill, span: int = 180) -> np.ndarray:
+    flat = _flat_with_sentinel(rings, fill)
+    return flat.take(_table(span)[2], axis=1).reshape(-1, MAP_SIZE, MAP_SIZE)
 
 
 def pixel_points(max_range: float = MAX_RANGE) -> np.ndarray:
@@ -284,12 +291,8 @@ _CODE_OF_RANK = np.array([CODE_FREE, CODE_UNKNOWN, CODE_OBSTACLE], dtype=np.uint
 
 
 def _max_over_cells(rings: np.ndarray, fill) -> np.ndarray:
-    n = rings.shape[0]
-    if rings.shape[1:] != (N_SECTORS, N_RINGS):
-        raise ValueError(f"rings must be (N, {N_SECTORS}, {N_RINGS}), got shape {rings.shape}")
-    flat = np.empty((n, N_SECTORS * N_RINGS + 1), dtype=rings.dtype)
-    flat[:, :-1] = rings.reshape(n, N_SECTORS * N_RINGS)
-    flat[:, -1] = fill
+    flat = _flat_with_sentinel(rings, fill)
+    n = flat.shape[0]
     out = np.empty((n, MAP_SIZE * MAP_SIZE), dtype=rings.dtype)
     for pixels, table in _cover_buckets():
         out[:, pixels] = flat[:, table].max(axis=2)

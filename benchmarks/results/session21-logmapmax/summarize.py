@@ -1,0 +1,106 @@
+"""Env. a and channel contacts of `logmapmax` against the log map, three paired Comb2 seeds (session 21).
+
+Usage (repository root): python benchmarks/results/session21-logmapmax/summarize.py
+`logmapmax-comb2_s<S>/` are this session's runs (`lognav train --config
+benchmarks/results/session21-logmapmax/logmapmax-comb2.yaml --seed S`, then `lognav eval --policy best.pt
+--scenario env_a_crowd env_a_narrow --episodes 50 --sampled --json`). The log map's draws of the same
+(`narrow3`) config: seed 0 is the shipped model (`results/table2/table2.json`), seeds 1 and 2 session 19's
+(`../session19-logmap360/narrow3-comb2_s{1,2}/`). Channel contacts from `../session18-narrow-hits/
+narrow_hits.py` (`hits.md` in each run folder; the log map's seed 0 in `logmap-comb2_s0/`). All trained
+and evaluated on the same Intel Xeon. Env. a pools the two halves over robot-episodes, as Table II does.
+
+Then the Comb1 observations (`logmapmax-comb1_s<S>/`, `logmapmax-comb1.yaml`, scenarios circle1 circle2 cross
+corridor) beside the log map's draws of the same seeds (`../session16-sampled/seeds/logmap-comb1_s<S>`).
+"""
+
+import json
+import re
+import statistics
+from pathlib import Path
+
+from lognav.eval.paper import ENVS, METHOD_LABELS
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[2]
+HALVES = ENVS["a"]["scenarios"]  # env_a_crowd, env_a_narrow
+SEEDS = (0, 1, 2)
+
+
+def pooled(rows: dict) -> tuple[float, float, float]:
+    """(Env. a, crowd, narrow) Ar from {scenario: metrics}, Env. a over both halves' robot-episodes."""
+    env_a = sum(rows[h]["n_arrived"] for h in HALVES) / sum(rows[h]["n_robot_episodes"] for h in HALVES)
+    return env_a, rows["env_a_crowd"]["Ar"], rows["env_a_narrow"]["Ar"]
+
+
+def contacts(hits: Path) -> tuple[float, float, float]:
+    """(static, static at 60-90 deg, robot) fractions of env_a_narrow robot-episodes from a hits.md."""
+    static = side = robot = 0.0
+    for kind, where, frac in re.findall(
+        r"^\| (static|robot) \| (bearing [^|]+?) \| ([0-9.]+) \|", hits.read_text(), re.M
+    ):
+        if kind == "static":
+            static += float(frac)
+            side += float(frac) if where == "bearing 60-90" else 0.0
+        else:
+            robot += float(frac)
+    return static, side, robot
+
+
+def logmap_draw(seed: int) -> tuple[tuple[float, float, float], Path]:
+    if seed == 0:
+        table = json.loads((ROOT / "results/table2/table2.json").read_text())["rows"]
+        rows = {r["scenario"]: r for r in table if r["method"] == METHOD_LABELS["logmap"]}
+        return pooled(rows), HERE / "logmap-comb2_s0/hits.md"
+    d = ROOT / f"benchmarks/results/session19-logmap360/narrow3-comb2_s{seed}"
+    return pooled(json.loads((d / "eval_sampled_50ep.json").read_text())), d / "hits.md"
+
+
+def main() -> None:
+    print("| seed | method | Env. a | crowd | narrow | static contacts | at 60-90 deg | robot contacts |")
+    print("|---|---|---|---|---|---|---|---|")
+    means: dict[str, list[float]] = {"logmap": [], "logmapmax": []}
+    for seed in SEEDS:
+        run = HERE / f"logmapmax-comb2_s{seed}"
+        for name, (score, hits) in (
+            ("logmap", logmap_draw(seed)),
+            (
+                "logmapmax",
+                (pooled(json.loads((run / "eval_sampled_50ep.json").read_text())), run / "hits.md"),
+            ),
+        ):
+            means[name].append(score[0])
+            c = contacts(hits)
+            print(
+                f"| {seed} | {name} | {score[0]:.3f} | {score[1]:.3f} | {score[2]:.3f} | "
+                + " | ".join(f"{v:.3f}" for v in c)
+                + " |"
+            )
+    diff = [b - a for a, b in zip(means["logmap"], means["logmapmax"], strict=True)]
+    base, trial = statistics.mean(means["logmap"]), statistics.mean(means["logmapmax"])
+    paired = ", ".join(f"{d:+.3f}" for d in diff)
+    print()
+    print(f"mean Env. a: logmap {base:.3f}, logmapmax {trial:.3f}; paired differences {paired}")
+    print(f"(mean {statistics.mean(diff):+.3f}, sd {statistics.stdev(diff):.3f})")
+
+
+def comb1() -> None:
+    scenarios = ("circle1", "circle2", "cross", "corridor")
+    print()
+    print("| seed | method | circle1 | circle2 | cross | corridor | b-e mean | b-d mean |")
+    print("|---|---|---|---|---|---|---|---|")
+    for seed in (1, 2):
+        trial = HERE / f"logmapmax-comb1_s{seed}/eval_sampled_50ep.json"
+        if not trial.exists():
+            continue
+        base = ROOT / f"benchmarks/results/session16-sampled/seeds/logmap-comb1_s{seed}.sampled.json"
+        for name, path in (("logmap", base), ("logmapmax", trial)):
+            ar = [json.loads(path.read_text())[sc]["Ar"] for sc in scenarios]
+            cells = " | ".join(f"{v:.3f}" for v in ar)
+            print(
+                f"| {seed} | {name} | {cells} | {statistics.mean(ar):.3f} | {statistics.mean(ar[:3]):.3f} |"
+            )
+
+
+if __name__ == "__main__":
+    main()
+    comb1()
