@@ -282,7 +282,8 @@ def _cover_table() -> np.ndarray:
 
 def pixel_cells() -> list[np.ndarray]:
     """For each pixel (row-major, 48 * 48 entries): the flat ring-image indices ``sector * 48 + ring``
-    that `log_map_max` takes the max over (the nearest-sample cell first; 2304 stands for 0.5)."""
+    that `log_map_max` takes the max over, sorted (they include the cell `log_map` shows there; 2304 stands
+    for 0.5: the rear half, outside the disc)."""
     return [np.unique(row) for row in _cover_table()]
 
 
