@@ -10,7 +10,8 @@ narrow_hits.py` (`hits.md` in each run folder; the log map's seed 0 in `logmap-c
 and evaluated on the same Intel Xeon. Env. a pools the two halves over robot-episodes, as Table II does.
 
 Then the Comb1 observations (`logmapmax-comb1_s<S>/`, `logmapmax-comb1.yaml`, scenarios circle1 circle2 cross
-corridor) beside the log map's draws of the same seeds (`../session16-sampled/seeds/logmap-comb1_s<S>`).
+corridor) beside the log map's draws of the same seeds (`COMB1_BASELINES`, else
+`../session16-sampled/seeds/logmap-comb1_s<S>`): seeds 1 and 2 observations, seeds 0 and 3 `rules-comb1.md`.
 """
 
 import json
@@ -24,6 +25,12 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
 HALVES = ENVS["a"]["scenarios"]  # env_a_crowd, env_a_narrow
 SEEDS = (0, 1, 2)
+COMB1_BASELINES = {
+    0: "benchmarks/results/session17-sampled-test/score/logmap-comb1-es_s0-epoch_0120.json",
+    3: "benchmarks/results/session17-sampled-test/runs/logmap-comb1_s3.sampled.json",
+}
+"""The log map's Comb1 seed 0 and 3 draws on this CPU (session 17; seed 0's epoch-120 checkpoint is its best.pt
+under the shipped rule); seeds 1 and 2 are in `../session16-sampled/seeds/`."""
 
 
 def pooled(rows: dict) -> tuple[float, float, float]:
@@ -88,11 +95,13 @@ def comb1() -> None:
     print()
     print("| seed | method | circle1 | circle2 | cross | corridor | b-e mean | b-d mean |")
     print("|---|---|---|---|---|---|---|---|")
-    for seed in (1, 2):
+    for seed in (1, 2, 0, 3):
         trial = HERE / f"logmapmax-comb1_s{seed}/eval_sampled_50ep.json"
         if not trial.exists():
             continue
         base = ROOT / f"benchmarks/results/session16-sampled/seeds/logmap-comb1_s{seed}.sampled.json"
+        if seed in COMB1_BASELINES:
+            base = ROOT / COMB1_BASELINES[seed]
         for name, path in (("logmap", base), ("logmapmax", trial)):
             ar = [json.loads(path.read_text())[sc]["Ar"] for sc in scenarios]
             cells = " | ".join(f"{v:.3f}" for v in ar)
