@@ -28,6 +28,7 @@ from lognav.deploy.lidars import Lidar
 from lognav.deploy.ros_node import NavCore, NodeParams
 from lognav.policy import ActorCritic, CheckpointError
 from lognav.policy.checkpoint import atomic_torch_save, model_record
+from lognav.policy.networks import METHODS
 from lognav.sensing import BEAM_ANGLES, ENCODERS, ObservationBuilder, goal_features
 from lognav.sim import World
 
@@ -65,9 +66,7 @@ def scene_world(world_factory):
 
 
 # -- export ------------------------------------------------------------------------------------------
-@pytest.mark.parametrize(
-    "method", ["logmap", "logpolar", "logmap360", "logmapmax", "gridmap", "sensor", "angular"]
-)
+@pytest.mark.parametrize("method", METHODS)
 def test_onnx_matches_torch(tmp_path, method):
     model = _model(method, seed=1)
     r = export_onnx(model, tmp_path / f"{method}.onnx")

@@ -17,6 +17,7 @@ from lognav.eval.metrics import (
     jsonable,
     min_pairwise_gap,
 )
+from lognav.eval.paper import env_a_pooled
 from lognav.eval.runner import evaluate, run_episode
 from lognav.sim.constants import HIT_PEDESTRIAN, HIT_ROBOT, HIT_STATIC, ROBOT_RADIUS
 
@@ -179,3 +180,11 @@ def test_same_seed_same_metrics_and_same_cases_for_every_controller():
     np.testing.assert_array_equal(c.trails[0], a.trails[0])  # the same starts for every controller
     np.testing.assert_array_equal(c.snapshot.goals, a.snapshot.goals)
     assert c.metrics["timeout"] == 1.0 and c.metrics["Aav"] == 0.0
+
+
+def test_env_a_pooled_weights_the_halves_by_robot_episodes():
+    halves = {
+        "env_a_crowd": {"n_arrived": 9, "n_robot_episodes": 10, "Ar": 0.9},
+        "env_a_narrow": {"n_arrived": 15, "n_robot_episodes": 30, "Ar": 0.5},
+    }
+    assert env_a_pooled(halves) == 24 / 40  # not the mean of the halves' Ar (0.7)

@@ -379,7 +379,6 @@ def test_max_warp_draws_every_cell_and_keeps_the_layout():
     walls = np.full((1, 960), 0.3, np.float32)  # an obstacle 0.3 m away in every direction
     img = logmap_mod.log_map_max(walls)[0]
     sector, _ = pixel_sector_ring()
-    _, rho = pixel_geometry()
     assert np.all(img[(sector < 0) & (rho > 1.5)] == 0.5)
 
 
@@ -527,9 +526,7 @@ def test_registry_shapes_dtypes_and_spaces():
         get_encoder("nope")
 
 
-@pytest.mark.parametrize(
-    "method", ["logmap", "logpolar", "logmap360", "logmapmax", "gridmap", "sensor", "angular"]
-)
+@pytest.mark.parametrize("method", list(ENCODERS))
 def test_observation_builder(method):
     n = 3
     ob = ObservationBuilder(method, n_robots=n)

@@ -14,18 +14,13 @@ import statistics
 import sys
 from pathlib import Path
 
-from lognav.eval.paper import ENVS, METHOD_LABELS, TABLE_II
+from lognav.eval.paper import ENVS, METHOD_LABELS, TABLE_II, env_a_pooled
 from lognav.eval.report import markdown
 
 HERE = Path(__file__).resolve().parent
 HALVES = ENVS["a"]["scenarios"]  # env_a_crowd, env_a_narrow
 BE = tuple(ENVS[e]["scenarios"][0] for e in "bcde")  # circle1, circle2, cross, corridor
 SEED0_BE = {"logmap": HERE.parent / "session12-retrain/logmap-comb2_on_b-e_50ep.json"}  # the shipped model
-
-
-def pooled(result: dict) -> float:
-    """Env. a's Ar over both halves' robot-episodes, as `lognav reproduce` pools it."""
-    return sum(result[h]["n_arrived"] for h in HALVES) / sum(result[h]["n_robot_episodes"] for h in HALVES)
 
 
 def main(table2_path: str) -> None:
@@ -43,9 +38,9 @@ def main(table2_path: str) -> None:
             if (d / "eval_a_50ep.json").exists()
         ]
         for seed, r in draws:
-            rows.append([label, str(seed), f"{pooled(r):.3f}"] + [f"{r[h]['Ar']:.3f}" for h in HALVES])
+            rows.append([label, str(seed), f"{env_a_pooled(r):.3f}"] + [f"{r[h]['Ar']:.3f}" for h in HALVES])
         if len(draws) > 1:
-            a = [pooled(r) for _, r in draws]
+            a = [env_a_pooled(r) for _, r in draws]
             rows.append([label, "mean (sd)", f"{statistics.mean(a):.3f} ({statistics.stdev(a):.3f})", "", ""])
         rows.append([label, "paper", f"{TABLE_II['a'][method][0]:.3f}", "", ""])
         be_runs = [("0", SEED0_BE[method])] if method in SEED0_BE else []

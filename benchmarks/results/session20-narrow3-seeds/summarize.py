@@ -13,18 +13,16 @@ import json
 import statistics
 from pathlib import Path
 
-from lognav.eval.paper import ENVS, METHOD_LABELS
+from lognav.eval.paper import METHOD_LABELS, env_a_pooled
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
-HALVES = ENVS["a"]["scenarios"]  # env_a_crowd, env_a_narrow
 
 
 def pooled(rows: dict) -> tuple[float, float, float]:
     """(Env. a, crowd, narrow) Ar from {scenario: metrics}; Env. a over both halves' robot-episodes, as
     `lognav reproduce` pools it."""
-    env_a = sum(rows[h]["n_arrived"] for h in HALVES) / sum(rows[h]["n_robot_episodes"] for h in HALVES)
-    return env_a, rows["env_a_crowd"]["Ar"], rows["env_a_narrow"]["Ar"]
+    return env_a_pooled(rows), rows["env_a_crowd"]["Ar"], rows["env_a_narrow"]["Ar"]
 
 
 def draws(method: str) -> dict[int, tuple[float, float, float]]:

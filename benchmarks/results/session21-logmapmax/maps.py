@@ -12,7 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from lognav.sensing.logmap import _cover_table, log_map, log_map_max, pixel_sector_ring
+from lognav.sensing.logmap import log_map, log_map_max, pixel_cells, pixel_sector_ring
 from lognav.sensing.scan import ring_bounds
 from lognav.sim import World
 
@@ -24,10 +24,9 @@ def shown_cells() -> tuple[np.ndarray, np.ndarray]:
     sec, ring = pixel_sector_ring()
     nearest = np.zeros((48, 48), bool)
     nearest[sec[sec >= 0], ring[sec >= 0]] = True
-    table = _cover_table()
-    cells = np.unique(table[table < 48 * 48])
+    cells = np.concatenate(pixel_cells())
     cover = np.zeros(48 * 48, bool)
-    cover[cells] = True
+    cover[cells[cells < 48 * 48]] = True
     return nearest, cover.reshape(48, 48)
 
 

@@ -19,11 +19,10 @@ import re
 import statistics
 from pathlib import Path
 
-from lognav.eval.paper import ENVS, METHOD_LABELS
+from lognav.eval.paper import METHOD_LABELS, env_a_pooled
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
-HALVES = ENVS["a"]["scenarios"]  # env_a_crowd, env_a_narrow
 SEEDS = (0, 1, 2)
 COMB1_BASELINES = {
     0: "benchmarks/results/session17-sampled-test/score/logmap-comb1-es_s0-epoch_0120.json",
@@ -35,8 +34,7 @@ under the shipped rule); seeds 1 and 2 are in `../session16-sampled/seeds/`."""
 
 def pooled(rows: dict) -> tuple[float, float, float]:
     """(Env. a, crowd, narrow) Ar from {scenario: metrics}, Env. a over both halves' robot-episodes."""
-    env_a = sum(rows[h]["n_arrived"] for h in HALVES) / sum(rows[h]["n_robot_episodes"] for h in HALVES)
-    return env_a, rows["env_a_crowd"]["Ar"], rows["env_a_narrow"]["Ar"]
+    return env_a_pooled(rows), rows["env_a_crowd"]["Ar"], rows["env_a_narrow"]["Ar"]
 
 
 def contacts(hits: Path) -> tuple[float, float, float]:

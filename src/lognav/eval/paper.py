@@ -26,6 +26,14 @@ ENVS = {
 }
 """Table II environment -> training combination of the models tested there and the lognav scenarios."""
 
+
+def env_a_pooled(result: dict) -> float:
+    """Env. a's Ar over both halves' robot-episodes, as `lognav reproduce` pools it, from one `lognav eval
+    --json` result (or any {scenario: metrics} with ``n_arrived`` and ``n_robot_episodes``)."""
+    halves = ENVS["a"]["scenarios"]
+    return sum(result[h]["n_arrived"] for h in halves) / sum(result[h]["n_robot_episodes"] for h in halves)
+
+
 TABLE_II = {
     "a": {
         "sensor": (0.723, 0.636, 4.889),
