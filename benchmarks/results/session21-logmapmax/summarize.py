@@ -93,6 +93,7 @@ def comb1() -> None:
     print()
     print("| seed | method | circle1 | circle2 | cross | corridor | b-e mean | b-d mean |")
     print("|---|---|---|---|---|---|---|---|")
+    gains = []
     for seed in (1, 2, 0, 3):
         trial = HERE / f"logmapmax-comb1_s{seed}/eval_sampled_50ep.json"
         if not trial.exists():
@@ -100,12 +101,21 @@ def comb1() -> None:
         base = ROOT / f"benchmarks/results/session16-sampled/seeds/logmap-comb1_s{seed}.sampled.json"
         if seed in COMB1_BASELINES:
             base = ROOT / COMB1_BASELINES[seed]
+        bd = []
         for name, path in (("logmap", base), ("logmapmax", trial)):
             ar = [json.loads(path.read_text())[sc]["Ar"] for sc in scenarios]
             cells = " | ".join(f"{v:.3f}" for v in ar)
             print(
                 f"| {seed} | {name} | {cells} | {statistics.mean(ar):.3f} | {statistics.mean(ar[:3]):.3f} |"
             )
+            bd.append(statistics.mean(ar[:3]))
+        gains.append(bd[1] - bd[0])
+    print()
+    print(
+        "paired b-d gains (seeds 1, 2, 0, 3): "
+        + ", ".join(f"{g:+.3f}" for g in gains)
+        + f" (mean {statistics.mean(gains):+.3f})"
+    )
 
 
 if __name__ == "__main__":
