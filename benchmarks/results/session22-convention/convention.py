@@ -24,10 +24,10 @@ import numpy as np
 import yaml
 
 from lognav.eval.controllers import make_controller
+from lognav.eval.metrics import aggregate
 from lognav.eval.runner import run_episode
 from lognav.scenarios.schema import resolve_path
 from lognav.sim import World
-from lognav.sim.constants import HIT_ROBOT
 
 HERE = Path(__file__).parent
 EPISODES = 40
@@ -77,23 +77,22 @@ def probe(policy: str, scenarios: dict[str, Path]) -> dict:
     row = {}
     for name, path in scenarios.items():
         world = World.from_scenario(path, seed=0)
-        arrive, hit, hit_robot, sides, seps = 0, 0, 0, [], []
+        records, sides, seps = [], [], []
         for s in range(EPISODES):
             rec, tr = run_episode(world, ctrl, s, keep_trails=True)
-            arrive += int(world.arrived.sum())
-            hit += int(world.collided.sum())
-            hit_robot += int((world.collided & (world.collision_kind == HIT_ROBOT)).sum())
-            k = int(np.argmin(np.abs(tr[:, 0, 0] - tr[:, 1, 0])))  # where the two are level in x
-            seps.append(abs(tr[k, 0, 1] - tr[k, 1, 1]))
+            records.append(rec)
             dx = tr[:, 0, 0] - tr[:, 1, 0]  # robot 0 starts left (dx < 0)
+            level = int(np.argmin(np.abs(dx)))  # where the two are level in x
+            seps.append(abs(tr[level, 0, 1] - tr[level, 1, 1]))
             flip = np.nonzero(np.sign(dx[1:]) != np.sign(dx[:-1]))[0]
             if flip.size:
                 k = flip[0] + 1
                 sides.append(np.sign(tr[k, 1, 1] - tr[k, 0, 1]))
+        m = aggregate(records)
         row[name] = {
-            "Ar": arrive / (2 * EPISODES),
-            "coll": hit / (2 * EPISODES),
-            "robot": hit_robot / hit if hit else float("nan"),
+            "Ar": m["Ar"],
+            "coll": m["collision"],
+            "robot": m["collision_robot"] / m["collision"] if m["collision"] else float("nan"),
             "sep": float(np.median(seps)),
             "met": len(sides),
             "right": float(np.mean(np.array(sides) > 0)) if sides else float("nan"),

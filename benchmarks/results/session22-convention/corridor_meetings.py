@@ -14,6 +14,7 @@ import argparse
 import numpy as np
 
 from lognav.eval.controllers import make_controller
+from lognav.eval.metrics import aggregate
 from lognav.eval.runner import run_episode
 from lognav.sim import World
 
@@ -33,13 +34,13 @@ def main() -> None:
     for pol in args.policies:
         ctrl = make_controller(pol, deterministic=False)
         world = World.from_scenario("corridor", seed=0)
-        met, ar_met, ar_not, hit_in, hit_out, arrived = 0, [], [], 0, 0, 0
+        met, ar_met, ar_not, hit_in, hit_out, records = 0, [], [], 0, 0, []
         for s in range(args.episodes):
-            _, tr = run_episode(world, ctrl, s, keep_trails=True)
+            rec, tr = run_episode(world, ctrl, s, keep_trails=True)
+            records.append(rec)
             inside = np.abs(tr[:, :, 0]) < HALF_LENGTH  # (T + 1, 6)
             both = bool((inside[:, :3].any(axis=1) & inside[:, 3:].any(axis=1)).any())
             ar = float(world.arrived.mean())
-            arrived += int(world.arrived.sum())
             met += both
             (ar_met if both else ar_not).append(ar)
             for i in np.nonzero(world.collided)[0]:
@@ -49,7 +50,7 @@ def main() -> None:
                     hit_out += 1
         fmt = lambda v: f"{np.mean(v):.2f}" if v else "-"  # noqa: E731
         print(
-            f"| {pol} | {arrived / (6 * args.episodes):.3f} | {met} of {args.episodes} "
+            f"| {pol} | {aggregate(records)['Ar']:.3f} | {met} of {args.episodes} "
             f"| {fmt(ar_met)} / {fmt(ar_not)} | {hit_in} / {hit_out} |",
             flush=True,
         )
