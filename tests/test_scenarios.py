@@ -12,6 +12,7 @@ SHIPPED = available_scenarios()
 EXPECTED = {
     "crowd",
     "crowd_walls",
+    "crowd_walls12",
     "circle",
     "narrow",
     "env_a_crowd",
@@ -264,6 +265,22 @@ def test_crowd_walls_is_the_crowd_plus_three_wall_pieces():
         longest = sorted(_rectangle_sides(walls)[:, 1])[-3:]
         assert 1.6 * np.cos(np.arctan(0.15)) - 1e-6 <= longest[0] and longest[-1] <= 3.0 + 1e-6, longest
         assert all(np.all(np.abs(v) < 4.5) for v in w.polygons)
+
+
+def test_crowd_walls12_is_crowd_walls_with_twelve_robots():
+    """Comb1's crowd since session 23: the same file as `crowd_walls` but for 12 robots instead of 8, so the
+    same seed draws the same room, wall pieces and obstacles as far as the robots leave them alone."""
+    a = load_scenario("crowd_walls").model_dump(exclude={"name", "description", "robots"})
+    b = load_scenario("crowd_walls12").model_dump(exclude={"name", "description", "robots"})
+    assert a == b
+    assert (
+        load_scenario("crowd_walls12").robots.count == 12 and load_scenario("crowd_walls").robots.count == 8
+    )
+    for seed in range(3):
+        w = World.from_scenario("crowd_walls12", seed=seed)
+        assert w.n == 12 and w.scenario.n_obstacles == 19
+        d = np.linalg.norm(w.poses[:, None, :2] - w.poses[None, :, :2], axis=-1) + np.eye(12) * 9
+        assert d.min() > 2 * ROBOT_RADIUS
 
 
 def test_crowd_doors_doors_stay_open_and_most_robots_cross():
