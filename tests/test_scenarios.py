@@ -268,19 +268,24 @@ def test_crowd_walls_is_the_crowd_plus_three_wall_pieces():
 
 
 def test_crowd_walls12_is_crowd_walls_with_twelve_robots():
-    """Comb1's crowd since session 23: the same file as `crowd_walls` but for 12 robots instead of 8, so the
-    same seed draws the same room, wall pieces and obstacles as far as the robots leave them alone."""
-    a = load_scenario("crowd_walls").model_dump(exclude={"name", "description", "robots"})
-    b = load_scenario("crowd_walls12").model_dump(exclude={"name", "description", "robots"})
-    assert a == b
-    assert (
-        load_scenario("crowd_walls12").robots.count == 12 and load_scenario("crowd_walls").robots.count == 8
+    """Comb1's crowd from session 23 on: `crowd_walls` but for 12 robots instead of 8. Obstacles are drawn
+    before robots, so a seed draws the very same room, wall pieces and obstacles in both."""
+    a, b = load_scenario("crowd_walls"), load_scenario("crowd_walls12")
+    assert a.model_dump(exclude={"name", "description", "robots"}) == b.model_dump(
+        exclude={"name", "description", "robots"}
     )
+    assert a.robots.model_dump(exclude={"count"}) == b.robots.model_dump(exclude={"count"})
+    assert (a.robots.count, b.robots.count) == (8, 12)
     for seed in range(3):
-        w = World.from_scenario("crowd_walls12", seed=seed)
-        assert w.n == 12 and w.scenario.n_obstacles == 19
-        d = np.linalg.norm(w.poses[:, None, :2] - w.poses[None, :, :2], axis=-1) + np.eye(12) * 9
-        assert d.min() > 2 * ROBOT_RADIUS
+        w8, w12 = (
+            World.from_scenario("crowd_walls", seed=seed),
+            World.from_scenario("crowd_walls12", seed=seed),
+        )
+        g8, g12 = w8.geometry(), w12.geometry()
+        assert np.array_equal(g8.circles, g12.circles) and np.array_equal(g8.segments, g12.segments)
+        assert w12.n == 12 and w12.scenario.n_obstacles == 19
+        d = np.linalg.norm(w12.poses[:, None, :2] - w12.poses[None, :, :2], axis=-1) + np.eye(12) * 9
+        assert d.min() >= b.robots.min_separation - 1e-9
 
 
 def test_crowd_doors_doors_stay_open_and_most_robots_cross():

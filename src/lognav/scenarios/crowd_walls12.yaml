@@ -1,10 +1,11 @@
-# Training scenario of Comb1 (paper Fig. 3a, the crowd), adopted in session 23: `crowd_walls` with 12 robots
+# Training scenario of Comb1 (paper Fig. 3a, the crowd), adopted in session 23 for the next Comb1 set (the
+# shipped one still trained on `crowd_walls`): `crowd_walls` with 12 robots
 # instead of 8 (same walled 9 m x 9 m room, 16 obstacles, 3 random wall pieces 1.6-3 m long). Over six paired
 # seeds (sessions 22-23, benchmarks/results/session23-crowd12-confirm/) the Comb1 log map's corridor (Env. e)
-# rose from 0.157 to 0.455 on average at a b-d mean 0.01 lower. Comb2 keeps `crowd_walls`. No test scenario is
+# rose from 0.157 to 0.456 on average at a b-d mean 0.01 lower. Comb2 keeps `crowd_walls`. No test scenario is
 # used in training.
 name: crowd_walls12
-description: "training (Comb1 since session 23): crowd_walls with 12 robots instead of 8"
+description: "training (Comb1, adopted session 23): crowd_walls with 12 robots instead of 8"
 time_limit: 40.0
 bounds: [-4.5, -4.5, 4.5, 4.5]
 boundary_walls: true
