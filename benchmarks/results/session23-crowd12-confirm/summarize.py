@@ -44,28 +44,42 @@ FRESH = (4, 5)
 FRESH_CORRIDOR_GAIN, FRESH_BD_FLOOR, POOLED_CORRIDOR_GAIN = 0.20, -0.03, 0.20  # rules.md
 
 
-def load(path: Path) -> dict:
-    return json.loads(path.read_text())
-
-
 def main() -> None:
     print("| seed | method | circle1 | circle2 | cross | corridor | b-d mean | robot collisions b / c / d |")
     print("|---|---|---|---|---|---|---|---|")
     corridor: dict[int, float] = {}
     bd: dict[int, float] = {}
+    by_recipe: dict[str, list[list[float]]] = {"log map": [], "crowd12": []}
     for seed, paths in PAIRS.items():
         if not all(p.exists() for p in paths):
             continue
         ars = []
         for name, path in zip(("log map", "crowd12"), paths, strict=True):
-            data = load(path)
+            data = json.loads(path.read_text())
             ar = [data[sc]["Ar"] for sc in SCENARIOS]
             hits = " / ".join(f"{data[sc]['collision_robot']:.3f}" for sc in SCENARIOS[:3])
             row = " | ".join(f"{v:.3f}" for v in ar)
             print(f"| {seed} | {name} | {row} | {statistics.mean(ar[:3]):.3f} | {hits} |")
             ars.append(ar)
+            by_recipe[name].append(ar)
         corridor[seed] = ars[1][3] - ars[0][3]
         bd[seed] = statistics.mean(ars[1][:3]) - statistics.mean(ars[0][:3])
+    print()
+    print(
+        "| recipe, mean (sd) over the seeds above | circle1 | circle2 | cross | corridor | b-d mean | b-e mean |"
+    )
+    print("|---|---|---|---|---|---|---|")
+    for name, rows in by_recipe.items():
+        cols = [
+            *zip(*rows, strict=True),
+            [statistics.mean(r[:3]) for r in rows],
+            [statistics.mean(r) for r in rows],
+        ]
+        print(
+            f"| {name} | "
+            + " | ".join(f"{statistics.mean(c):.3f} ({statistics.stdev(c):.3f})" for c in cols)
+            + " |"
+        )
     print()
     for label, changes in (("corridor gain", corridor), ("b-d change", bd)):
         print(f"- paired {label}: " + ", ".join(f"seed {s} {g:+.3f}" for s, g in changes.items()))
