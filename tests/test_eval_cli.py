@@ -137,6 +137,22 @@ def test_reproduce_marks_missing_models_and_runs_what_is_there(tmp_path, capsys)
     assert not (out / "curves_comb2.png").exists()
 
 
+def test_training_curves_join_the_test_epochs_of_a_log_with_nans(tmp_path):
+    """Fig. 4's ReachRate is logged every `eval_every` epochs and nan between; the curve keeps those points
+    (a line through the nans drew an empty panel in every curves_<combo>.png before session 24)."""
+    from lognav.eval.reproduce import curve_points, plot_training_curves, read_training_log
+
+    rows = ["epoch,EpRet,ReachRate"] + [
+        f"{e},{10 * e},{e / 100 if e % 20 == 0 else 'nan'}" for e in range(1, 61)
+    ]
+    (tmp_path / "logmap-comb1.csv").write_text("\n".join(rows) + "\n")
+    cols = read_training_log(tmp_path / "logmap-comb1.csv")
+    assert curve_points(cols, "ReachRate") == ([20.0, 40.0, 60.0], [0.2, 0.4, 0.6])
+    assert len(curve_points(cols, "EpRet")[0]) == 60 and curve_points(cols, "missing") == ([], [])
+    path, methods = plot_training_curves(tmp_path, "comb1", tmp_path / "curves.png")
+    assert methods == ["logmap"] and path.stat().st_size > 1000
+
+
 def test_table_ar_cell_carries_the_95_percent_half_width_when_there_is_one():
     from lognav.eval.report import ar_cell
 

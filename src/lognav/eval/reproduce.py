@@ -12,6 +12,7 @@ from each model's CSV log (`models/<method>-<combo>.csv`: epoch, EpRet, ReachRat
 from __future__ import annotations
 
 import csv
+import math
 import time
 from pathlib import Path
 
@@ -86,6 +87,19 @@ def read_training_log(path: str | Path) -> dict[str, list[float]] | None:
     return cols
 
 
+CURVE_LABELS = {"EpRet": "EpRet (episode return)", "ReachRate": "in-training test reach rate"}
+"""The y labels of Fig. 4's two panels, by log column."""
+
+
+def curve_points(cols: dict[str, list[float]], key: str) -> tuple[list[float], list[float]]:
+    """(epochs, values) of log column `key` where it is finite. ReachRate is written on test epochs only
+    (nan elsewhere), and a line through nans draws nothing, so the curve joins the test epochs."""
+    if "epoch" not in cols or key not in cols:
+        return [], []
+    pairs = [(e, v) for e, v in zip(cols["epoch"], cols[key], strict=True) if math.isfinite(v)]
+    return [e for e, _ in pairs], [v for _, v in pairs]
+
+
 def plot_training_curves(
     models_dir: str | Path, combo: str, path: str | Path
 ) -> tuple[Path | None, list[str]]:
@@ -107,12 +121,14 @@ def plot_training_curves(
         return None, []
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), dpi=90)
     for method, cols in logs.items():
-        for ax, key in zip(axes, ("EpRet", "ReachRate"), strict=True):
-            if key in cols:
-                ax.plot(cols["epoch"], cols[key], lw=1.2, label=METHOD_LABELS[method])
-    for ax, key in zip(axes, ("EpRet", "ReachRate"), strict=True):
+        for ax, key in zip(axes, CURVE_LABELS, strict=True):
+            x, y = curve_points(cols, key)
+            if x:
+                marker = "o" if key == "ReachRate" else None
+                ax.plot(x, y, lw=1.2, marker=marker, ms=3, label=METHOD_LABELS[method])
+    for ax, label in zip(axes, CURVE_LABELS.values(), strict=True):
         ax.set_xlabel("epoch")
-        ax.set_ylabel(key)
+        ax.set_ylabel(label)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     fig.suptitle(f"Training on {combo.capitalize()}", fontsize=10)
