@@ -1,10 +1,10 @@
-# angular on Comb1 (crowd_walls + circle: the crowd with 3 random wall pieces, session 6).
+# angular on Comb1 (crowd_walls12 + circle: the crowd of 12 robots with 3 random wall pieces, sessions 6 and 23).
 # Every method uses the same training choices (the paper's fairness rule); Table I values are the
 # defaults of lognav.train.config.TrainConfig, listed here so the file describes the whole run.
 name: angular-comb1
 method: angular
 scenarios:
-  - {scenario: crowd_walls, worlds: 2}   # crowd + 3 random wall pieces (session 6)
+  - {scenario: crowd_walls12, worlds: 2}   # crowd_walls with 12 robots (session 23; session 6's walls)
   - {scenario: circle, worlds: 2}
 respawn: true
 pretrain: {samples: 40000, epochs: 12, critic_epochs: 10}   # ORCA imitation warm start, then 10 critic-only epochs
