@@ -1,5 +1,5 @@
-# Training scenario of Comb1 (paper Fig. 3a, the crowd), adopted in session 23 for the next Comb1 set (the
-# shipped one still trained on `crowd_walls`): `crowd_walls` with 12 robots
+# Training scenario of Comb1 (paper Fig. 3a, the crowd), adopted in session 23; the Comb1 set shipped in
+# session 24 trained on it: `crowd_walls` with 12 robots
 # instead of 8 (same walled 9 m x 9 m room, 16 obstacles, 3 random wall pieces 1.6-3 m long). Over six paired
 # seeds (sessions 22-23, benchmarks/results/session23-crowd12-confirm/) the Comb1 log map's corridor (Env. e)
 # rose from 0.157 to 0.456 on average at a b-d mean 0.01 lower. Comb2 keeps `crowd_walls`. No test scenario is

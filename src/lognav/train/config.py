@@ -75,7 +75,8 @@ class TrainConfig(_Strict):
     method: Literal[METHODS] = Field(description="observation method (lognav.policy.networks.METHODS)")
     scenarios: list[WorldSpec] = Field(
         min_length=1,
-        description="paper: Comb1 = crowd + circle, Comb2 = crowd + narrow (our configs: crowd_walls for crowd)",
+        description="paper: Comb1 = crowd + circle, Comb2 = crowd + narrow (our configs: crowd_walls12 for "
+        "Comb1's crowd, crowd_walls for Comb2's)",
     )
     curriculum: Curriculum | None = None
     pretrain: Pretrain | None = Field(default=None, description="ours: optional ORCA imitation warm start")

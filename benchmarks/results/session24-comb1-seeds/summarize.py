@@ -1,0 +1,111 @@
+"""Env. b-e over seed draws of the four Comb1 methods under the `crowd_walls12` recipe (session 24, rules.md).
+
+Usage (repository root): python benchmarks/results/session24-comb1-seeds/summarize.py > \
+    benchmarks/results/session24-comb1-seeds/summary.md
+Seed 0 of every method is the shipped model (`results/table2/table2.json`, sampled). The baselines' seeds 1
+and 2 are this session's (`<method>-comb1_s<S>/eval_sampled_50ep.json`, from `lognav train --config
+configs/<method>-comb1.yaml --seed S` and `lognav eval --policy best.pt --scenario circle1 circle2 cross
+corridor --episodes 50 --sampled --json`). The log map's seeds 1-5 are sessions 22-23's crowd12 runs. All
+trained and evaluated on the same Intel Xeon.
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+from pathlib import Path
+
+from lognav.eval.paper import METHOD_LABELS
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[2]
+SCENARIOS = ("circle1", "circle2", "cross", "corridor")
+LOGMAP_SEEDS = {
+    **{
+        s: ROOT / f"benchmarks/results/session22-crowd12/crowd12-comb1_s{s}/eval_sampled_50ep.json"
+        for s in (1, 2, 3)
+    },
+    **{
+        s: ROOT / f"benchmarks/results/session23-crowd12-confirm/crowd12-comb1_s{s}/eval_sampled_50ep.json"
+        for s in (4, 5)
+    },
+}
+
+
+def draws(method: str) -> dict[int, list[float]]:
+    """{seed: [circle1, circle2, cross, corridor] Ar} for the seeds measured so far; seed 0 from Table II."""
+    table = json.loads((ROOT / "results/table2/table2.json").read_text())["rows"]
+    by_scenario = {r["scenario"]: r["Ar"] for r in table if r["method"] == METHOD_LABELS[method]}
+    out = {0: [by_scenario[s] for s in SCENARIOS]}
+    paths = (
+        LOGMAP_SEEDS
+        if method == "logmap"
+        else {s: HERE / f"{method}-comb1_s{s}/eval_sampled_50ep.json" for s in (1, 2)}
+    )
+    for seed, path in paths.items():
+        if path.is_file():
+            data = json.loads(path.read_text())
+            out[seed] = [data[s]["Ar"] for s in SCENARIOS]
+    return out
+
+
+def mean_sd(values: list[float]) -> tuple[float, float]:
+    return statistics.mean(values), (statistics.stdev(values) if len(values) > 1 else float("nan"))
+
+
+def cell(values: list[float]) -> str:
+    m, sd = mean_sd(values)
+    return f"{m:.3f} ({sd:.3f})"
+
+
+def row(label: str, d: dict[int, list[float]]) -> tuple[str, dict[str, tuple[float, float]]]:
+    """A markdown row (per environment mean (sd), b-d and b-e means, the draws' b-e means) and the stats."""
+    ars = list(d.values())
+    cols = [*zip(*ars, strict=True)]
+    bd = [statistics.mean(a[:3]) for a in ars]
+    be = [statistics.mean(a) for a in ars]
+    seeds = " / ".join(f"{statistics.mean(d[s]):.3f}" for s in sorted(d))
+    text = (
+        f"| {label} | {len(d)} | "
+        + " | ".join(cell(list(c)) for c in cols)
+        + f" | {cell(bd)} | {cell(be)} | {seeds} |"
+    )
+    return text, {"corridor": mean_sd(list(cols[3])), "b-e": mean_sd(be)}
+
+
+def verdict(ours: tuple[float, float], ref: tuple[float, float]) -> str:
+    """rules.md: above / level with / below, where level means |difference of means| < the larger sd."""
+    diff = ours[0] - ref[0]
+    if not (ours[1] == ours[1] and ref[1] == ref[1]):  # nan: one draw has no sd
+        return f"not judged, one draw ({diff:+.3f})"
+    sd = max(ours[1], ref[1])
+    word = "level with" if abs(diff) < sd else ("above" if diff > 0 else "below")
+    return f"{word} ({diff:+.3f}; larger sd {sd:.3f})"
+
+
+def main() -> None:
+    print(
+        "| method | draws | circle1 | circle2 | cross | corridor | b-d mean | b-e mean | b-e per seed (0, 1, ...) |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|")
+    stats = {}
+    log_all = draws("logmap")
+    log_012 = {s: v for s, v in log_all.items() if s <= 2}
+    for label, d in (("logarithmic map, seeds 0-5", log_all), ("logarithmic map, seeds 0-2", log_012)):
+        text, stats[label] = row(label, d)
+        print(text)
+    for method in ("gridmap", "sensor", "angular"):
+        text, stats[method] = row(METHOD_LABELS[method], draws(method))
+        print(text)
+    print()
+    for method in ("gridmap", "sensor", "angular"):
+        for ref in ("logarithmic map, seeds 0-5", "logarithmic map, seeds 0-2"):
+            for key in ("b-e", "corridor"):
+                print(
+                    f"- {METHOD_LABELS[method]}'s {key} mean against the {ref}'s: "
+                    f"{verdict(stats[method][key], stats[ref][key])}"
+                )
+
+
+if __name__ == "__main__":
+    main()
