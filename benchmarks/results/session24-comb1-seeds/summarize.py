@@ -1,7 +1,8 @@
 """Env. b-e over seed draws of the four Comb1 methods under the `crowd_walls12` recipe (session 24, rules.md).
 
-Usage (repository root): python benchmarks/results/session24-comb1-seeds/summarize.py > \
+Usage (repository root): python benchmarks/results/session24-comb1-seeds/summarize.py [--plot] > \
     benchmarks/results/session24-comb1-seeds/summary.md
+(`--plot` also writes seed_spread.png here.)
 Seed 0 of every method is the shipped model (`results/table2/table2.json`, sampled). The baselines' seeds 1
 and 2 are this session's (`<method>-comb1_s<S>/eval_sampled_50ep.json`, from `lognav train --config
 configs/<method>-comb1.yaml --seed S` and `lognav eval --policy best.pt --scenario circle1 circle2 cross
@@ -13,13 +14,15 @@ from __future__ import annotations
 
 import json
 import statistics
+import sys
 from pathlib import Path
 
-from lognav.eval.paper import METHOD_LABELS
+from lognav.eval.paper import METHOD_LABELS, paper_numbers
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
 SCENARIOS = ("circle1", "circle2", "cross", "corridor")
+ENV_LETTERS = ("b", "c", "d", "e")
 LOGMAP_SEEDS = {
     **{
         s: ROOT / f"benchmarks/results/session22-crowd12/crowd12-comb1_s{s}/eval_sampled_50ep.json"
@@ -83,6 +86,48 @@ def verdict(ours: tuple[float, float], ref: tuple[float, float]) -> str:
     return f"{word} ({diff:+.3f}; larger sd {sd:.3f})"
 
 
+def plot(runs: dict[str, dict[int, list[float]]], path: Path) -> None:
+    """Per environment one group of bars: each method's seed mean (outline) and its draws (dots, seed 0 a
+    star: the shipped model), with the paper's log map as a dashed line."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(9.5, 3.6))
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    width = 0.2
+    for j, env in enumerate(ENV_LETTERS):
+        for i, (method, d) in enumerate(runs.items()):
+            x = j + (i - 1.5) * width
+            ar = [v[j] for v in d.values()]
+            label = f"{METHOD_LABELS[method]} ({len(d)} draws)" if j == 0 else None
+            ax.bar(x, statistics.mean(ar), width * 0.9, fill=False, edgecolor=colors[i], label=label)
+            ax.plot([x] * (len(ar) - 1), ar[1:], "o", ms=4, color=colors[i])
+            ax.plot([x], ar[:1], "*", ms=9, color=colors[i])
+        paper = paper_numbers(env, "logmap")["Ar"]
+        ax.plot(
+            [j - 2 * width, j + 2 * width],
+            [paper] * 2,
+            "k--",
+            lw=1,
+            label="paper's log map" if j == 0 else None,
+        )
+    ax.set_xticks(
+        range(len(ENV_LETTERS)), [f"Env. {e} ({sc})" for e, sc in zip(ENV_LETTERS, SCENARIOS, strict=True)]
+    )
+    ax.set(
+        ylabel="Ar (sampled, 50 episodes)",
+        ylim=(0, 1.02),
+        title="Comb1 under crowd_walls12: training seeds (dots; star = seed 0, shipped), mean (bars)",
+    )
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.grid(axis="y", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def main() -> None:
     print(
         "| method | draws | circle1 | circle2 | cross | corridor | b-d mean | b-e mean | b-e per seed (0, 1, ...) |"
@@ -98,6 +143,8 @@ def main() -> None:
         text, stats[method] = row(METHOD_LABELS[method], draws(method))
         print(text)
     print()
+    if "--plot" in sys.argv[1:]:
+        plot({m: draws(m) for m in ("sensor", "gridmap", "angular", "logmap")}, HERE / "seed_spread.png")
     for method in ("gridmap", "sensor", "angular"):
         for ref in ("logarithmic map, seeds 0-5", "logarithmic map, seeds 0-2"):
             for key in ("b-e", "corridor"):
