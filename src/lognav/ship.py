@@ -28,7 +28,7 @@ import yaml
 from lognav.errors import LognavError
 from lognav.eval.paper import ENVS, METHOD_LABELS
 from lognav.eval.report import markdown
-from lognav.eval.reproduce import TABLE_HEADERS, table_cells
+from lognav.eval.reproduce import TABLE_HEADERS, curve_points, table_cells
 from lognav.policy.checkpoint import architecture, atomic_torch_save, policy_record, read_checkpoint
 from lognav.sim.constants import DT
 
@@ -96,9 +96,9 @@ def plot_run(rows: list[dict], path: Path, title: str) -> Path:
         ("TrainTimeout", "train timeout"),
     ):
         axes[1].plot(ep, col(k), lw=0.8, alpha=0.6, label=label)
-    test = [(e, r) for e, r in zip(ep, col("ReachRate"), strict=True) if r == r]
-    if test:
-        axes[1].plot(*zip(*test, strict=True), "ko-", ms=3, lw=1.4, label="test reach (deterministic)")
+    test_epochs, test_reach = curve_points({"epoch": ep, "ReachRate": col("ReachRate")}, "ReachRate")
+    if test_epochs:
+        axes[1].plot(test_epochs, test_reach, "ko-", ms=3, lw=1.4, label="test reach (deterministic)")
     axes[1].set_ylabel("rate")
     axes[1].set_ylim(-0.02, 1.02)
     axes[1].legend(fontsize=7)
