@@ -37,6 +37,7 @@ def _cmd_ros_node(args) -> int:
         "max_v": args.max_v,
         "max_w": args.max_w,
         "threads": args.threads,
+        "guard": args.guard,
     }
     return run_node(cli, args.ros_args, name=args.name)
 
@@ -83,6 +84,14 @@ def add_deploy_commands(sub) -> None:
     s.add_argument("--max-v", type=float, help="clamp v below the policy's limit (m/s)")
     s.add_argument("--max-w", type=float, help="clamp |w| below the policy's limit (rad/s)")
     s.add_argument("--threads", type=int, help="ONNX Runtime threads (default 1)")
+    s.add_argument(
+        "--no-guard",
+        dest="guard",
+        action="store_const",
+        const=False,
+        default=None,
+        help="send the policy's command as it is (default: the safety guard lowers v before a scan return)",
+    )
     s.add_argument("--name", default="lognav_controller", help="ROS node name")
     s.add_argument("ros_args", nargs="*", help=ros_help)
     s.set_defaults(fn=_cmd_ros_node)

@@ -25,7 +25,12 @@ Parameters (private ROS params; a command-line flag, when given, wins and is wri
 ``~policy`` (required: an ``.onnx`` export, or ``reactive`` / ``goal-seek``), ``~rate`` (10), ``~scan_timeout``
 (0.5 s), ``~odom_timeout`` (0.5 s), ``~goal_tolerance`` (policy metadata, 0.3 m), ``~lidar_yaw``
 (0 rad: the lidar's mounting yaw relative to the base, added to the scan's angles), ``~max_v`` /
-``~max_w`` (optional clamps below the policy's limits), ``~threads`` (1: ONNX Runtime threads).
+``~max_w`` (optional clamps below the policy's limits), ``~threads`` (1: ONNX Runtime threads),
+``~guard`` (true: every command, after the clamps, passes `lognav.sim.guard.guard_commands`, which keeps
+w and lowers v where the next ``~guard_horizon`` s (0.4) of the arc would bring the robot within
+``~guard_margin`` m (0.02) of a scan return; ``--no-guard`` / ``_guard:=false`` sends the policy's command
+as it is). The guard assumes the base reaches a lower speed within a control period; on a base that
+brakes slower, raise ``~guard_horizon`` to its stopping time from full speed.
 """
 
 from __future__ import annotations
@@ -36,6 +41,7 @@ from dataclasses import dataclass
 
 from lognav.deploy.controller import ScanController, make_controller
 from lognav.deploy.errors import DeployError
+from lognav.sim.guard import HORIZON, MARGIN, guard_commands
 
 STATES = (
     "no_goal",
@@ -61,6 +67,9 @@ class NodeParams:
     max_v: float | None = None
     max_w: float | None = None
     threads: int = 1
+    guard: bool = True
+    guard_margin: float = MARGIN
+    guard_horizon: float = HORIZON
 
 
 PARAM_NAMES = tuple(NodeParams.__dataclass_fields__)
@@ -136,6 +145,15 @@ class NavCore:
                         v = min(v, float(self.p.max_v))
                     if self.p.max_w is not None:
                         w = max(-float(self.p.max_w), min(w, float(self.p.max_w)))
+                    if self.p.guard:
+                        v = float(
+                            guard_commands(
+                                self.ctl.last_scan[None, :],
+                                [(v, w)],
+                                margin=self.p.guard_margin,
+                                horizon=self.p.guard_horizon,
+                            )[0, 0]
+                        )
                     self.commands += 1
             elif state != "arrived":
                 self._driving = False
@@ -161,6 +179,18 @@ class NavCore:
         return "driving"
 
 
+def _flag(value) -> bool:
+    """A boolean ROS param: YAML booleans, or the strings true/false/1/0/on/off (any case)."""
+    if isinstance(value, bool):
+        return value
+    text = str(value).strip().lower()
+    if text in ("true", "1", "on", "yes"):
+        return True
+    if text in ("false", "0", "off", "no"):
+        return False
+    raise DeployError(f"lognav ros-node: ~guard must be true or false, got {value!r}")
+
+
 def _frame(frame_id: str) -> str:
     return (frame_id or "").lstrip("/")
 
@@ -179,6 +209,8 @@ def resolve_params(rospy, cli: dict) -> NodeParams:
     p.policy = str(p.policy)
     p.rate, p.scan_timeout, p.odom_timeout = float(p.rate), float(p.scan_timeout), float(p.odom_timeout)
     p.lidar_yaw, p.threads = float(p.lidar_yaw), int(p.threads)
+    p.guard = _flag(p.guard)
+    p.guard_margin, p.guard_horizon = float(p.guard_margin), float(p.guard_horizon)
     for name in PARAM_NAMES:
         v = getattr(p, name)
         if v is not None:
@@ -266,11 +298,12 @@ def run_node(
 
     rospy.on_shutdown(stop)
     rospy.loginfo(
-        "lognav: controller %s (%s) at %.1f Hz, scan timeout %.2f s",
+        "lognav: controller %s (%s) at %.1f Hz, scan timeout %.2f s, guard %s",
         p.policy,
         getattr(ctl, "method", ctl.name),
         p.rate,
         p.scan_timeout,
+        "on" if p.guard else "off",
     )
     rospy.Timer(rospy.Duration(1.0 / p.rate), tick)
     rospy.spin()

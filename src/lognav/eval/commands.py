@@ -15,6 +15,10 @@ SAMPLED_HELP = (
     "sample each learned policy's action from its Gaussian (as in training; seeded per episode) "
     "instead of taking the mean"
 )
+GUARD_HELP = (
+    "pass each learned policy's commands through the safety guard (lognav.sim.guard: keep w, lower v "
+    "where the next 0.4 s would come within 0.02 m of a scan return; not the paper's method)"
+)
 POLICY_HELP = "a .pt checkpoint, an .onnx file, 'orca' (privileged baseline) or 'goal-seek' (scripted)"
 
 
@@ -41,6 +45,7 @@ def cmd_eval(args) -> int:
             progress=not args.no_progress,
             torch_threads=args.threads,
             deterministic=not args.sampled,
+            guard=args.guard,
         )
     except _USER_ERRORS as e:
         return _fail(e)
@@ -67,6 +72,7 @@ def cmd_reproduce(args) -> int:
             torch_threads=args.threads,
             workers=args.workers,
             deterministic=not args.sampled,
+            guard=args.guard,
         )
     except _USER_ERRORS as e:
         return _fail(e)
@@ -121,6 +127,7 @@ def add_eval_commands(subparsers) -> None:
     s.add_argument("--no-progress", action="store_true", help="no progress bar")
     s.add_argument("--threads", type=int, default=1, help=THREADS_HELP)
     s.add_argument("--sampled", action="store_true", help=SAMPLED_HELP)
+    s.add_argument("--guard", action="store_true", help=GUARD_HELP)
     s.set_defaults(fn=cmd_eval)
 
     s = subparsers.add_parser(
@@ -132,6 +139,7 @@ def add_eval_commands(subparsers) -> None:
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--no-orca", action="store_true", help="skip the ORCA rows")
     s.add_argument("--sampled", action="store_true", help=SAMPLED_HELP)
+    s.add_argument("--guard", action="store_true", help=GUARD_HELP + "; ORCA runs without it")
     s.add_argument("--no-progress", action="store_true", help="no progress bar")
     s.add_argument("--threads", type=int, default=1, help=THREADS_HELP)
     s.add_argument(

@@ -53,15 +53,19 @@ class LearnedController:
     `deterministic=False` samples each raw action from the policy's Gaussian (as in training) instead of
     taking its mean. The noise is seeded per episode from `(SAMPLE_SEED, world.episode_seed)`, so a
     sampled evaluation repeats bit for bit and every policy meets the same cases.
+
+    `guard=True` passes every command through `lognav.sim.guard.guard_commands` (slow down before a
+    scan return; not the paper's method), as the deployed `Controller` can; the name gets ``+guard``.
     """
 
     privileged = False
     SAMPLE_SEED = 0x5A3D
 
-    def __init__(self, policy, name: str, deterministic: bool = True):
+    def __init__(self, policy, name: str, deterministic: bool = True, guard: bool = False):
         self.policy = policy
-        self.name = name
+        self.name = name + ("+guard" if guard else "")
         self.deterministic = deterministic
+        self.guard = guard
         self._builder = None
         self._fresh = True
         self._rng = np.random.default_rng(self.SAMPLE_SEED)
@@ -96,6 +100,10 @@ class LearnedController:
             raise ValueError(
                 f"policy {self.name} returned actions of shape {a.shape}, expected ({world.n}, 2)"
             )
+        if self.guard:
+            from lognav.sim.guard import guard_commands
+
+            a = guard_commands(world.scans, a)
         return a
 
 
@@ -125,7 +133,9 @@ def _load_onnx(path: Path):
     return load(path)
 
 
-def make_controller(spec: str, deterministic: bool = True, torch_threads: int | None = 1) -> Controller:
+def make_controller(
+    spec: str, deterministic: bool = True, torch_threads: int | None = 1, guard: bool = False
+) -> Controller:
     """`goal-seek`, `orca`, or a path to a `.pt` checkpoint / `.onnx` file.
 
     A missing or unreadable file raises a ValueError (`lognav.policy.CheckpointError` or `PolicyLoadError`)
@@ -133,9 +143,12 @@ def make_controller(spec: str, deterministic: bool = True, torch_threads: int | 
     set to `torch_threads` (None: left alone): evaluation runs batches of at most 20 robots, where one
     thread is as fast as two on an idle 2-core machine and ~10x faster when the cores are shared
     (measured: 5 vs 50 ms per circle2 step for the log map). `deterministic=False` samples a learned
-    policy's actions (`LearnedController`); ORCA and goal-seek are the same either way.
+    policy's actions (`LearnedController`); ORCA and goal-seek are the same either way. `guard=True`
+    puts `lognav.sim.guard` behind a learned policy (a ValueError for ORCA and goal-seek).
     """
     s = str(spec)
+    if guard and s in ("goal-seek", "goal_seek", "goalseek", "orca"):
+        raise PolicyLoadError(f"{s}: the guard is for learned policies (give a .pt or .onnx file)")
     if s in ("goal-seek", "goal_seek", "goalseek"):
         return GoalSeekController()
     if s == "orca":
@@ -157,4 +170,4 @@ def make_controller(spec: str, deterministic: bool = True, torch_threads: int | 
             import torch
 
             torch.set_num_threads(int(torch_threads))
-    return LearnedController(policy, name=path.stem, deterministic=deterministic)
+    return LearnedController(policy, name=path.stem, deterministic=deterministic, guard=guard)

@@ -132,10 +132,12 @@ def run_eval(
     progress: bool = True,
     torch_threads: int | None = 1,
     deterministic: bool = True,
+    guard: bool = False,
 ) -> dict:
     """Evaluate the controller `spec` (`make_controller`) on each scenario; write files in `out` if given.
 
-    `deterministic=False` samples a learned policy's actions (seeded per episode; `LearnedController`).
+    `deterministic=False` samples a learned policy's actions (seeded per episode; `LearnedController`);
+    `guard=True` puts the safety guard (`lognav.sim.guard`) behind it.
 
     Returns `{"controller", "privileged", "episodes", "seed", "metrics": {scenario: metrics}, "files",
     "markdown"}`. In `out`: `eval_<controller>.csv`, `eval_<controller>.json` and one
@@ -147,7 +149,7 @@ def run_eval(
     from lognav.eval.render import save_trajectories
     from lognav.eval.runner import evaluate
 
-    ctrl = make_controller(spec, deterministic=deterministic, torch_threads=torch_threads)
+    ctrl = make_controller(spec, deterministic=deterministic, torch_threads=torch_threads, guard=guard)
     metrics, files = {}, []
     out_dir = Path(out) if out is not None else None
     with tqdm(

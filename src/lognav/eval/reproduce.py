@@ -44,7 +44,7 @@ def model_path(models_dir: str | Path, method: str, combo: str) -> Path:
 
 
 def find_models(
-    models_dir: str | Path, torch_threads: int | None = 1, deterministic: bool = True
+    models_dir: str | Path, torch_threads: int | None = 1, deterministic: bool = True, guard: bool = False
 ) -> dict[tuple[str, str], dict]:
     """`(method, combo) -> {"path", "controller" | None, "status"}` for every expected model file.
 
@@ -60,7 +60,7 @@ def find_models(
             if p.is_file():
                 try:
                     entry["controller"] = make_controller(
-                        str(p), deterministic=deterministic, torch_threads=torch_threads
+                        str(p), deterministic=deterministic, torch_threads=torch_threads, guard=guard
                     )
                     entry["status"] = "ok"
                 except (ValueError, NotImplementedError, OSError, RuntimeError) as e:
@@ -185,21 +185,32 @@ _WORKER_CONTROLLERS: dict = {}
 
 
 def _eval_job(
-    spec: str, scenario: str, episodes: int, seed: int, torch_threads: int | None, deterministic: bool
+    spec: str,
+    scenario: str,
+    episodes: int,
+    seed: int,
+    torch_threads: int | None,
+    deterministic: bool,
+    guard: bool = False,
 ):
     """One (controller, scenario) evaluation in a worker process; controllers are loaded once per process."""
     from lognav.eval.controllers import make_controller
     from lognav.eval.runner import evaluate
 
-    key = (spec, deterministic)
+    key = (spec, deterministic, guard)
     if key not in _WORKER_CONTROLLERS:
         _WORKER_CONTROLLERS[key] = make_controller(
-            spec, deterministic=deterministic, torch_threads=torch_threads or 1
+            spec,
+            deterministic=deterministic,
+            torch_threads=torch_threads or 1,
+            guard=guard and spec != "orca",
         )
     return evaluate(_WORKER_CONTROLLERS[key], scenario, episodes, seed, progress=False)
 
 
-def _run_jobs(jobs, controllers, episodes, seed, workers, torch_threads, bar, deterministic=True) -> dict:
+def _run_jobs(
+    jobs, controllers, episodes, seed, workers, torch_threads, bar, deterministic=True, guard=False
+) -> dict:
     """`{(method, scenario): ScenarioResult}` for `jobs` = [(method, controller spec, scenario)]."""
     from lognav.eval.runner import evaluate
 
@@ -215,7 +226,7 @@ def _run_jobs(jobs, controllers, episodes, seed, workers, torch_threads, bar, de
     order = sorted(jobs, key=lambda j: -_COST.get(j[2], 1))
     with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
         futures = {
-            pool.submit(_eval_job, spec, sc, episodes, seed, torch_threads, deterministic): (m, sc)
+            pool.submit(_eval_job, spec, sc, episodes, seed, torch_threads, deterministic, guard): (m, sc)
             for m, spec, sc in order
         }
         for fut in as_completed(futures):
@@ -235,11 +246,13 @@ def reproduce(
     torch_threads: int | None = 1,
     workers: int = 1,
     deterministic: bool = True,
+    guard: bool = False,
 ) -> dict:
     """Build Table II; write `table2.md/.csv/.json`, trajectory and curve figures in `out`.
 
     `deterministic=False` samples the learned policies' actions from their Gaussians (seeded per
-    episode, `LearnedController`); ORCA is the same either way.
+    episode, `LearnedController`); ORCA is the same either way. `guard=True` puts the safety guard
+    (`lognav.sim.guard`, not the paper's method) behind every learned policy; ORCA runs without it.
 
     `workers` > 1 runs the (method, scenario) evaluations in that many processes (one torch thread
     each); every evaluation is seeded the same way, so the table does not depend on `workers`.
@@ -252,7 +265,7 @@ def reproduce(
 
     t0 = time.perf_counter()
     out = Path(out)
-    models = find_models(models_dir, torch_threads, deterministic)
+    models = find_models(models_dir, torch_threads, deterministic, guard)
     missing = [f"{e['path']} ({e['status']})" for e in models.values() if e["status"] != "ok"]
     orca_ctrl = None
     if orca:
@@ -264,7 +277,8 @@ def reproduce(
     plan = []
     for env, spec in ENVS.items():
         for method in METHODS:
-            plan.append((env, method, METHOD_LABELS[method], models[(method, spec["combo"])]))
+            label = METHOD_LABELS[method] + (" + guard" if guard else "")
+            plan.append((env, method, label, models[(method, spec["combo"])]))
         if orca_ctrl is not None:
             plan.append(
                 (env, "orca", "ORCA (privileged)", {"controller": orca_ctrl, "status": "ok", "path": ""})
@@ -281,7 +295,9 @@ def reproduce(
         e["path"]: e["controller"] for e in models.values() if e["status"] == "ok"
     }
     with tqdm(total=n_eps, desc="reproduce Table II", unit="ep", disable=not progress) as bar:
-        results = _run_jobs(jobs, controllers, episodes, seed, workers, torch_threads, bar, deterministic)
+        results = _run_jobs(
+            jobs, controllers, episodes, seed, workers, torch_threads, bar, deterministic, guard
+        )
 
     rows, panels = [], {}
     for env, method, label, entry in plan:
@@ -321,7 +337,8 @@ def reproduce(
     md = [
         f"# Table II reproduction: {episodes} episodes per scenario (seeds {seed}..{seed + episodes - 1}); "
         f"the paper used 50"
-        + ("; learned policies' actions sampled from their Gaussians" if not deterministic else ""),
+        + ("; learned policies' actions sampled from their Gaussians" if not deterministic else "")
+        + ("; every learned policy behind the safety guard (lognav.sim.guard)" if guard else ""),
         "",
         "Comb2 models on Env. a (env_a_crowd, env_a_narrow, pooled), Comb1 models on Env. b-e. "
         "Ar over robot-episodes, with the half-width of its 95 % interval over episodes (1.96 standard errors, "
@@ -353,6 +370,7 @@ def reproduce(
                     "episodes": episodes,
                     "seed": seed,
                     "actions": "mean" if deterministic else "sampled",
+                    "guard": guard,
                     "rows": rows,
                     "missing": missing,
                     "wall_s": wall,

@@ -1,0 +1,92 @@
+"""A safety guard between a policy's command and the motors: slow down where the scan says contact.
+
+Not part of the paper's method (Table II runs without it). `guard_commands` keeps each robot's turn rate
+``w`` and lowers its speed ``v`` to the largest of ``levels`` fractions of it (1, 3/4, 1/2, 1/4, then 0
+for ``levels = 5``) whose arc, driven at constant (v, w) for ``horizon`` seconds, keeps the robot's disc
+inflated by ``margin`` off every lidar return that the motion brings closer. A disc turning on the spot
+sweeps nothing, so ``v = 0`` is always allowed and ``w`` is never changed. A return the robot moves away
+from (a wall it already grazes beside or behind it) does not block, so a robot inside the margin can
+still leave.
+
+The guard sees one scan, now: other robots and people move during the horizon, and only ``margin`` and
+the horizon's look-ahead cover that. It is a last line of defence for a deployed policy, not a planner:
+it turns collisions into stops, and a stopped robot can time out instead.
+
+The arc is checked at ``steps`` instants ``t_k = k * horizon / steps`` (k = 1..steps): at 0.6 m/s and the
+defaults that is every 0.03 m, a tenth of the robot's diameter; between two instants the disc can come
+about 1 mm nearer than at either (tested along 400 instants).
+
+It sits in `lognav.sim` (numpy only) because the evaluator (`lognav eval --guard`) and the torch-free
+robot side (`lognav ros-node`, ``~guard``, on by default) both call it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lognav.sim.constants import BEAM_ANGLES, MAX_RANGE, N_BEAMS, ROBOT_RADIUS
+
+MARGIN = 0.02
+"""Default clearance (m) kept between the robot's disc and a return it approaches."""
+
+HORIZON = 0.4
+"""Default look-ahead (s): four control steps of 0.1 s."""
+
+FAR = 1.0e6
+"""Range (m) standing for "no point" in the guard's arrays: never within reach."""
+
+
+def arc_points(v: np.ndarray, w: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Robot-frame positions (x ahead, y left, m) after driving (v, w) from the origin for times t.
+
+    ``v``, ``w`` broadcast against ``t`` (any shapes); exact unicycle arcs, straight when ``w = 0``:
+    x = v t sin(w t) / (w t), y = v t (1 - cos(w t)) / (w t).
+    """
+    a = np.asarray(w) * t
+    s = np.asarray(v) * t
+    x = s * np.sinc(a / np.pi)  # np.sinc(z) = sin(pi z) / (pi z)
+    y = s * (a / 2.0) * np.sinc(a / (2.0 * np.pi)) ** 2  # (1 - cos a) / a = (a / 2) sinc(a / 2)^2
+    return x, y
+
+
+def guard_commands(
+    scans,
+    commands,
+    radius: float = ROBOT_RADIUS,
+    margin: float = MARGIN,
+    horizon: float = HORIZON,
+    steps: int = 8,
+    levels: int = 5,
+) -> np.ndarray:
+    """`(N, 960)` scans (m, at `BEAM_ANGLES`, `MAX_RANGE` = no return) and `(N, 2)` commands (v m/s, w
+    rad/s) -> `(N, 2)` float64 commands with the same w and v lowered where the arc would touch a return.
+    """
+    scans = np.asarray(scans, dtype=np.float64)
+    cmd = np.array(commands, dtype=np.float64, copy=True).reshape(-1, 2)
+    if scans.ndim != 2 or scans.shape != (cmd.shape[0], N_BEAMS):
+        raise ValueError(f"guard: scans {scans.shape} must be (N, {N_BEAMS}) for commands {cmd.shape}")
+    if levels < 2 or steps < 1 or horizon <= 0.0 or margin < 0.0:
+        raise ValueError(
+            f"guard: need levels >= 2, steps >= 1, horizon > 0, margin >= 0 (got "
+            f"{levels}, {steps}, {horizon}, {margin})"
+        )
+    v = np.maximum(cmd[:, 0], 0.0)
+    clear = radius + margin
+    reach = float(v.max(initial=0.0)) * horizon + clear  # no return farther than this can be touched
+    near = (scans < MAX_RANGE) & (scans < reach)
+    cols = np.flatnonzero(near.any(axis=0))
+    if cols.size == 0:
+        return cmd
+    r = np.where(near[:, cols], scans[:, cols], FAR)  # (N, P); FAR: not a point for this robot
+    px = r * np.cos(BEAM_ANGLES[cols])
+    py = r * np.sin(BEAM_ANGLES[cols])
+    fractions = np.linspace(1.0, 0.0, levels)[:-1]  # (L,) the last level, 0, is always free
+    t = horizon * np.arange(1, steps + 1) / steps  # (K,)
+    x, y = arc_points(v[:, None, None] * fractions[None, :, None], cmd[:, 1, None, None], t)  # (N, L, K)
+    d2 = (x[..., None] - px[:, None, None, :]) ** 2 + (y[..., None] - py[:, None, None, :]) ** 2
+    closer = (d2 < clear * clear) & (d2 < (r * r)[:, None, None, :])  # (N, L, K, P)
+    free = ~closer.any(axis=(2, 3))  # (N, L)
+    first = np.where(free.any(axis=1), free.argmax(axis=1), levels - 1)
+    scale = np.append(fractions, 0.0)[first]
+    cmd[:, 0] = v * scale
+    return cmd

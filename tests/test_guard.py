@@ -1,0 +1,168 @@
+"""The safety guard (`lognav.sim.guard`): exact arcs, never a contact along the kept arc, monotone in
+obstacles, w untouched; and where it sits: `lognav eval --guard`, the ROS node's `~guard`."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from lognav.sim.constants import BEAM_ANGLES, MAX_RANGE, N_BEAMS, ROBOT_RADIUS, V_MAX, W_MAX
+from lognav.sim.guard import HORIZON, MARGIN, arc_points, guard_commands
+
+speeds = st.floats(0.0, V_MAX)
+turns = st.floats(-W_MAX, W_MAX)
+
+
+def wall_ahead(distance: float) -> np.ndarray:
+    """`(960,)` scan of an infinite wall `distance` m ahead, perpendicular to the heading."""
+    with np.errstate(divide="ignore"):
+        r = distance / np.cos(BEAM_ANGLES)
+    return np.where((r > 0) & (r < MAX_RANGE), r, MAX_RANGE)
+
+
+def fine_distances(scan: np.ndarray, v: float, w: float, n: int = 400) -> tuple[np.ndarray, np.ndarray]:
+    """Distances (m) from the robot's centre, driving (v, w) for the guard's horizon sampled n times, to
+    each return of `scan`: `(n, P)`, and the distances at the start `(P,)`."""
+    hit = scan < MAX_RANGE
+    px, py = scan[hit] * np.cos(BEAM_ANGLES[hit]), scan[hit] * np.sin(BEAM_ANGLES[hit])
+    x, y = arc_points(v, w, np.linspace(0.0, HORIZON, n))
+    return np.hypot(x[:, None] - px, y[:, None] - py), scan[hit]
+
+
+@settings(max_examples=60, deadline=None, derandomize=True)
+@given(speeds, turns, st.floats(0.0, 2.0))
+def test_arc_points_are_the_integrated_unicycle(v, w, t_end):
+    n = 4000
+    dt = t_end / n
+    heading = w * (np.arange(n) + 0.5) * dt  # midpoint rule on the exact heading
+    x, y = arc_points(v, w, np.array([t_end]))
+    assert x[0] == pytest.approx(np.sum(v * np.cos(heading) * dt), abs=1e-6)
+    assert y[0] == pytest.approx(np.sum(v * np.sin(heading) * dt), abs=1e-6)
+
+
+def test_free_scan_keeps_every_command():
+    cmd = np.array([[0.6, 0.0], [0.3, -0.9], [0.0, 0.5], [0.45, 0.9]])
+    out = guard_commands(np.full((4, N_BEAMS), MAX_RANGE), cmd)
+    assert np.array_equal(out, cmd)
+
+
+def test_wall_ahead_slows_to_the_fastest_level_that_stays_clear():
+    clear = ROBOT_RADIUS + MARGIN
+    scans = np.stack([wall_ahead(d) for d in (2.0, 0.42, 0.30, 0.20)])
+    out = guard_commands(scans, np.tile([0.6, 0.0], (4, 1)))
+    assert out[:, 1].tolist() == [0.0] * 4
+    assert out[:, 0].tolist() == pytest.approx([0.6, 0.45, 0.15, 0.0])
+    for d, v in zip((2.0, 0.42, 0.30, 0.20), out[:, 0], strict=True):
+        assert v * HORIZON + clear < d or v == 0.0  # the kept straight arc ends short of the margin
+    # turning on the spot is always allowed, and the turn rate is never changed
+    out = guard_commands(wall_ahead(0.2)[None], [[0.6, -0.7]])
+    assert out.tolist() == [[0.0, -0.7]]
+
+
+def test_a_return_the_robot_moves_away_from_does_not_block():
+    def scan_with(bearing_deg: float, r: float) -> np.ndarray:
+        scan = np.full(N_BEAMS, MAX_RANGE)
+        scan[np.abs(BEAM_ANGLES - math.radians(bearing_deg)).argmin()] = r
+        return scan[None]
+
+    beside = scan_with(-89.5, ROBOT_RADIUS + 0.5 * MARGIN)  # inside the margin, on the right
+    assert guard_commands(beside, [[0.6, 0.0]]).tolist() == [[0.6, 0.0]]
+    assert guard_commands(beside, [[0.6, 0.9]]).tolist() == [[0.6, 0.9]]
+    ahead_right = scan_with(-45.0, 0.28)  # 0.198 m right of the straight path: clear of it
+    assert guard_commands(ahead_right, [[0.6, 0.0]]).tolist() == [[0.6, 0.0]]
+    assert guard_commands(ahead_right, [[0.6, -0.9]])[0, 0] < 0.6  # turning into it
+
+
+scans_strategy = st.lists(
+    st.tuples(st.integers(0, N_BEAMS - 1), st.floats(ROBOT_RADIUS, 1.0)), min_size=1, max_size=40
+)
+
+
+def scan_of(points) -> np.ndarray:
+    scan = np.full(N_BEAMS, MAX_RANGE)
+    for beam, r in points:
+        scan[beam] = min(scan[beam], r)
+    return scan
+
+
+@settings(max_examples=120, deadline=None, derandomize=True)
+@given(scans_strategy, speeds, turns)
+def test_the_kept_arc_never_touches_a_return(points, v, w):
+    """Along the whole kept arc (400 instants, not only the guard's 8) the robot's disc stays off every
+    return it did not already overlap: the distance never falls below the radius, or below the start's
+    distance if that was less, by more than the 1 mm the 8-instant check can miss between instants."""
+    scan = scan_of(points)
+    ((v_out, w_out),) = guard_commands(scan[None], [[v, w]])
+    assert w_out == w and 0.0 <= v_out <= v
+    assert any(v_out == pytest.approx(v * f, abs=1e-12) for f in (1.0, 0.75, 0.5, 0.25, 0.0))
+    d, d0 = fine_distances(scan, v_out, w)
+    assert (d >= np.minimum(ROBOT_RADIUS, d0)[None, :] - 1e-3).all()
+
+
+@settings(max_examples=80, deadline=None, derandomize=True)
+@given(scans_strategy, scans_strategy, speeds, turns)
+def test_more_returns_never_allow_more_speed(points, more, v, w):
+    scan = scan_of(points)
+    denser = np.minimum(scan, scan_of(more))
+    out = guard_commands(np.stack([scan, denser]), [[v, w], [v, w]])
+    assert out[1, 0] <= out[0, 0]
+
+
+def test_bad_input_is_a_clear_error():
+    with pytest.raises(ValueError, match="scans"):
+        guard_commands(np.full((2, 100), MAX_RANGE), [[0.1, 0.0], [0.1, 0.0]])
+    with pytest.raises(ValueError, match="horizon"):
+        guard_commands(np.full((1, N_BEAMS), MAX_RANGE), [[0.1, 0.0]], horizon=0.0)
+
+
+def test_nav_core_guards_its_command_unless_told_not_to():
+    from lognav.deploy.controller import make_controller
+    from lognav.deploy.ros_node import NavCore, NodeParams
+
+    scan = (wall_ahead(0.30), -math.pi / 2, float(BEAM_ANGLES[1] - BEAM_ANGLES[0]), 0.0, MAX_RANGE)
+    out = {}
+    for guard in (True, False):
+        core = NavCore(make_controller("goal-seek"), NodeParams(guard=guard))  # blind to the wall
+        core.on_goal(3.0, 0.0, 0.0, "odom")
+        core.on_scan(*scan, t=0.0)
+        core.on_odom(0.0, 0.0, 0.0, 0.0, "odom")
+        out[guard] = core.tick(0.05)
+    assert out[False][:2] == pytest.approx((0.6, 0.0)) and out[True][:2] == pytest.approx((0.15, 0.0))
+    assert NodeParams().guard is True
+
+
+def test_eval_guard_names_the_controller_and_refuses_scripted_ones(tmp_path):
+    from lognav.eval.controllers import PolicyLoadError, make_controller
+    from lognav.eval.runner import evaluate
+    from tests.test_eval_cli import tiny_checkpoint
+
+    ckpt = tiny_checkpoint(tmp_path / "angular-test.pt")
+    plain, guarded = make_controller(str(ckpt)), make_controller(str(ckpt), guard=True)
+    assert guarded.name == "angular-test+guard"
+    a = evaluate(plain, "crowd_walls", 2, 0, progress=False).metrics
+    b = evaluate(guarded, "crowd_walls", 2, 0, progress=False).metrics
+    assert a["collision_static"] > 0 and b["collision_static"] == 0.0, (a, b)
+    with pytest.raises(PolicyLoadError, match="learned"):
+        make_controller("orca", guard=True)
+
+
+def test_reproduce_with_the_guard_labels_the_learned_rows_and_leaves_orca_alone(tmp_path, capsys):
+    from lognav.eval.reproduce import reproduce
+    from tests.test_eval_cli import tiny_checkpoint
+
+    models = tmp_path / "models"
+    models.mkdir()
+    tiny_checkpoint(models / "angular-comb1.pt")
+    kw = dict(episodes=1, models_dir=models, progress=False, workers=1)
+    plain = reproduce(out=tmp_path / "plain", **kw)["rows"]
+    guarded = reproduce(out=tmp_path / "guard", guard=True, **kw)
+    rows = guarded["rows"]
+    assert "behind the safety guard" in guarded["markdown"]
+    assert json.loads((tmp_path / "guard" / "table2.json").read_text())["guard"] is True
+    ang = [r for r in rows if r["method"] == "angular map + guard" and r["n_robot_episodes"]]
+    assert len(ang) == 4 and all(r["collision_static"] == 0.0 for r in ang)
+    orca = [(r["scenario"], r["Ar"]) for r in rows if r["method"] == "ORCA (privileged)"]
+    assert orca == [(r["scenario"], r["Ar"]) for r in plain if r["method"] == "ORCA (privileged)"]
