@@ -105,14 +105,19 @@ def test_cards_rewrites_only_the_evaluation_section_with_each_table(tmp_path, ca
     mean, sampled = tmp_path / "mean.json", tmp_path / "sampled.json"
     mean.write_text(json.dumps({"episodes": 50, "rows": [dict(base, Ar=0.42)]}))
     sampled.write_text(json.dumps({"episodes": 50, "actions": "sampled", "rows": [dict(base, Ar=0.68)]}))
+    guarded = tmp_path / "guard.json"
+    row = dict(base, Ar=0.72, method="logarithmic map + guard")
+    guarded.write_text(json.dumps({"episodes": 50, "actions": "sampled", "guard": True, "rows": [row]}))
     card = tmp_path / "logmap-comb1.md"
     head, tail = "# logmap-comb1\n\nnotes stay\n\n", "\n## Config\n\n```yaml\nseed: 0\n```\n"
     card.write_text(head + "## Evaluation on the test scenarios\n\nold rows\n" + tail)
-    assert main(["cards", str(card), "--table", str(sampled), "--table", str(mean)]) == 0
+    tables = ["--table", str(sampled), "--table", str(mean), "--table", str(guarded)]
+    assert main(["cards", str(card), *tables]) == 0
     text = card.read_text()
     assert text.startswith(head) and text.endswith(tail) and "old rows" not in text
-    i, j = text.index("| 0.680 |"), text.index("| 0.420 |")
-    assert i < j and "--sampled`: actions sampled" in text[:i] and "the mean action" in text[i:j]
+    i, j, k = text.index("| 0.680 |"), text.index("| 0.420 |"), text.index("| 0.720 |")
+    assert i < j < k and "--sampled`: actions sampled" in text[:i] and "the mean action" in text[i:j]
+    assert "behind the safety guard" in text[j:k] and "behind the safety guard" not in text[:j]
     bad = tmp_path / "notamodel.md"
     bad.write_text("x")
     assert main(["cards", str(bad), "--table", str(mean)]) != 0

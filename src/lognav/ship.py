@@ -118,8 +118,12 @@ EVAL_HEADING = "## Evaluation on the test scenarios"
 
 def _table_protocol(doc: dict) -> str:
     if doc.get("actions") == "sampled":
-        return "`lognav reproduce --sampled`: actions sampled from the policy's Gaussian, seeded per episode"
-    return "`lognav reproduce`: the mean action"
+        text = "`lognav reproduce --sampled`: actions sampled from the policy's Gaussian, seeded per episode"
+    else:
+        text = "`lognav reproduce`: the mean action"
+    if doc.get("guard"):
+        text += "; behind the safety guard (`--guard`, `lognav.sim.guard`; not the paper's method)"
+    return text
 
 
 def _eval_section(name: str, method: str, combo: str, tables: list[Path]) -> list[str]:
@@ -127,7 +131,7 @@ def _eval_section(name: str, method: str, combo: str, tables: list[Path]) -> lis
     if not tables:
         return ["No evaluation table given (`lognav ship RUN_DIR --table reproduce/table2.json`)."]
     envs = [e for e, spec in ENVS.items() if spec["combo"] == combo]
-    labels = {METHOD_LABELS[method], "ORCA (privileged)"}
+    labels = {METHOD_LABELS[method], METHOD_LABELS[method] + " + guard", "ORCA (privileged)"}
     out: list[str] = []
     for table in tables:
         try:

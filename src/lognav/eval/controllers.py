@@ -55,7 +55,7 @@ class LearnedController:
     sampled evaluation repeats bit for bit and every policy meets the same cases.
 
     `guard=True` passes every command through `lognav.sim.guard.guard_commands` (slow down before a
-    scan return; not the paper's method), as the deployed `Controller` can; the name gets ``+guard``.
+    scan return; not the paper's method), as `lognav ros-node` does by default; the name gets ``+guard``.
     """
 
     privileged = False
