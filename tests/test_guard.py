@@ -10,10 +10,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from lognav.sim.constants import BEAM_ANGLES, MAX_RANGE, N_BEAMS, ROBOT_RADIUS, V_MAX, W_MAX
-from lognav.sim.guard import HORIZON, MARGIN, arc_points, guard_commands
+from lognav.sim.guard import HORIZON, MARGIN, arc_points, guard_commands, reach_cap
 
 speeds = st.floats(0.0, V_MAX)
 turns = st.floats(-W_MAX, W_MAX)
+goal_coords = st.one_of(st.just(0.0), st.floats(1e-3, 3.0), st.floats(-3.0, -1e-3))
 
 
 def wall_ahead(distance: float) -> np.ndarray:
@@ -111,11 +112,51 @@ def test_more_returns_never_allow_more_speed(points, more, v, w):
     assert out[1, 0] <= out[0, 0]
 
 
+@settings(max_examples=120, deadline=None, derandomize=True)
+@given(speeds, turns, goal_coords, goal_coords)
+def test_reach_cap_keeps_the_goal_outside_the_turning_circles(v, w, gx, gy):
+    ((v_out, w_out),) = reach_cap([[v, w]], [[gx, gy]])
+    assert w_out == w and 0.0 <= v_out <= v
+    r = v_out / W_MAX  # tightest turning radius at v_out; circle centres (0, +-r)
+    assert gx * gx + (abs(gy) - r) ** 2 >= r * r - 1e-9
+    if gx * gx + gy * gy > 2.0 * abs(gy) * v / W_MAX + 1e-9:  # already reachable: untouched
+        assert v_out == v
+
+
+def test_reach_cap_turns_an_orbit_into_an_arrival():
+    """Full speed and full left turn towards a goal 0.5 m to the left: the 0.67 m circle passes it 0.5 m
+    off for ever; with the cap the robot slows onto a circle through the goal and arrives."""
+
+    def closest(capped: bool) -> float:
+        x, y, th, best = 0.0, 0.0, 0.0, np.inf
+        for _ in range(200):
+            c, s = math.cos(th), math.sin(th)
+            gx, gy = c * (0.0 - x) + s * (0.5 - y), -s * (0.0 - x) + c * (0.5 - y)
+            cmd = np.array([[0.6, 0.9]])
+            if capped:
+                cmd = reach_cap(cmd, [[gx, gy]])
+            dx, dy = arc_points(cmd[0, 0], cmd[0, 1], np.array([0.1]))
+            x, y, th = x + c * dx[0] - s * dy[0], y + s * dx[0] + c * dy[0], th + 0.1 * cmd[0, 1]
+            best = min(best, math.hypot(x, y - 0.5))
+        return best
+
+    assert closest(False) > 0.45 and closest(True) < 0.3
+
+
+def test_guard_with_goals_applies_the_reach_cap_first():
+    scans = np.full((1, N_BEAMS), MAX_RANGE)
+    out = guard_commands(scans, [[0.6, 0.9]], goals=[[0.0, 0.5]])
+    assert out[0].tolist() == pytest.approx([0.9 * 0.25 / 1.0, 0.9])  # W_MAX d^2 / (2 |y|)
+    assert guard_commands(scans, [[0.6, 0.9]]).tolist() == [[0.6, 0.9]]
+
+
 def test_bad_input_is_a_clear_error():
     with pytest.raises(ValueError, match="scans"):
         guard_commands(np.full((2, 100), MAX_RANGE), [[0.1, 0.0], [0.1, 0.0]])
     with pytest.raises(ValueError, match="horizon"):
         guard_commands(np.full((1, N_BEAMS), MAX_RANGE), [[0.1, 0.0]], horizon=0.0)
+    with pytest.raises(ValueError, match="goals"):
+        reach_cap([[0.1, 0.0]], [[1.0, 0.0], [2.0, 0.0]])
 
 
 def test_nav_core_guards_its_command_unless_told_not_to():

@@ -27,8 +27,9 @@ Parameters (private ROS params; a command-line flag, when given, wins and is wri
 (0 rad: the lidar's mounting yaw relative to the base, added to the scan's angles), ``~max_v`` /
 ``~max_w`` (optional clamps below the policy's limits), ``~threads`` (1: ONNX Runtime threads),
 ``~guard`` (true: every command, after the clamps, passes `lognav.sim.guard.guard_commands`, which keeps
-w and lowers v where the next ``~guard_horizon`` s (0.4) of the arc would bring the robot within
-``~guard_margin`` m (0.02) of a scan return; ``--no-guard`` / ``_guard:=false`` sends the policy's command
+w and lowers v so that the goal is never inside the robot's tightest turning circle and where the next
+``~guard_horizon`` s (0.4) of the arc would bring the robot within ``~guard_margin`` m (0.02) of a scan
+return; ``--no-guard`` / ``_guard:=false`` sends the policy's command
 as it is). The guard assumes the base reaches a lower speed within a control period; on a base that
 brakes slower, raise ``~guard_horizon`` to its stopping time from full speed.
 """
@@ -150,6 +151,7 @@ class NavCore:
                             guard_commands(
                                 self.ctl.last_scan[None, :],
                                 [(v, w)],
+                                goals=[goal],
                                 margin=self.p.guard_margin,
                                 horizon=self.p.guard_horizon,
                             )[0, 0]

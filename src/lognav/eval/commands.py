@@ -16,8 +16,9 @@ SAMPLED_HELP = (
     "instead of taking the mean"
 )
 GUARD_HELP = (
-    "pass each learned policy's commands through the safety guard (lognav.sim.guard: keep w, lower v "
-    "where the next 0.4 s would come within 0.02 m of a scan return; not the paper's method)"
+    "pass each learned policy's commands through the safety guard (lognav.sim.guard: keep w, lower v where "
+    "the goal is inside the turning circle or the next 0.4 s would come within 0.02 m of a scan return; "
+    "not the paper's method)"
 )
 POLICY_HELP = "a .pt checkpoint, an .onnx file, 'orca' (privileged baseline) or 'goal-seek' (scripted)"
 

@@ -54,8 +54,9 @@ class LearnedController:
     taking its mean. The noise is seeded per episode from `(SAMPLE_SEED, world.episode_seed)`, so a
     sampled evaluation repeats bit for bit and every policy meets the same cases.
 
-    `guard=True` passes every command through `lognav.sim.guard.guard_commands` (slow down before a
-    scan return; not the paper's method), as `lognav ros-node` does by default; the name gets ``+guard``.
+    `guard=True` passes every command through `lognav.sim.guard.guard_commands` with the robot's goal
+    (slow down where the goal is inside the turning circle or the arc nears a scan return; not the paper's
+    method), as `lognav ros-node` does by default; the name gets ``+guard``.
     """
 
     privileged = False
@@ -103,7 +104,7 @@ class LearnedController:
         if self.guard:
             from lognav.sim.guard import guard_commands
 
-            a = guard_commands(world.scans, a)
+            a = guard_commands(world.scans, a, goals=obs["goal"][:, :2])
         return a
 
 

@@ -1,4 +1,5 @@
-"""A safety guard between a policy's command and the motors: slow down where the scan says contact.
+"""A safety guard between a policy's command and the motors: slow down where the scan says contact, and
+where the goal would be inside the turning circle.
 
 Not part of the paper's method (Table II runs without it). `guard_commands` keeps each robot's turn rate
 ``w`` and lowers its speed ``v`` to the largest of ``levels`` fractions of it (1, 3/4, 1/2, 1/4, then 0
@@ -7,6 +8,10 @@ inflated by ``margin`` off every lidar return that the motion brings closer. A d
 sweeps nothing, so ``v = 0`` is always allowed and ``w`` is never changed. A return the robot moves away
 from (a wall it already grazes beside or behind it) does not block, so a robot inside the margin can
 still leave.
+
+With the goal given, `reach_cap` first lowers v so that the goal is never inside the robot's tightest
+turning circle at that speed (session 25: 44 of the 47 timeouts of the shipped logmap-comb1 behind the
+collision guard in the cross were robots circling within 1 m of their goal).
 
 The guard sees one scan, now: other robots and people move during the horizon, and only ``margin`` and
 the horizon's look-ahead cover that. It is a last line of defence for a deployed policy, not a planner:
@@ -24,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lognav.sim.constants import BEAM_ANGLES, MAX_RANGE, N_BEAMS, ROBOT_RADIUS
+from lognav.sim.constants import BEAM_ANGLES, MAX_RANGE, N_BEAMS, ROBOT_RADIUS, W_MAX
 
 MARGIN = 0.02
 """Default clearance (m) kept between the robot's disc and a return it approaches."""
@@ -49,9 +54,29 @@ def arc_points(v: np.ndarray, w: np.ndarray, t: np.ndarray) -> tuple[np.ndarray,
     return x, y
 
 
+def reach_cap(commands, goals, w_max: float = W_MAX) -> np.ndarray:
+    """`(N, 2)` commands (v m/s, w rad/s) and `(N, 2)` goals (x ahead, y left, m, robot frame) -> `(N, 2)`
+    float64 commands with v capped at ``w_max * d^2 / (2 |y|)`` (d = goal distance), w unchanged.
+
+    At speed v the tightest turn has radius ``v / w_max``; a goal inside either of the two circles of that
+    radius tangent to the heading (``d^2 < 2 |y| v / w_max``) cannot be reached at that speed, and a
+    policy that keeps it circles the goal until the time limit. After the cap the goal is never inside.
+    """
+    cmd = np.array(commands, dtype=np.float64, copy=True).reshape(-1, 2)
+    g = np.asarray(goals, dtype=np.float64).reshape(-1, 2)
+    if g.shape != cmd.shape:
+        raise ValueError(f"reach_cap: goals {g.shape} must be (N, 2) for commands {cmd.shape}")
+    side = np.abs(g[:, 1])
+    ahead2 = np.divide(g[:, 0] ** 2, side, out=np.full_like(side, np.inf), where=side > 0.0)
+    cap = 0.5 * w_max * (side + ahead2)  # w_max d^2 / (2 |y|), inf straight ahead or behind (y = 0)
+    cmd[:, 0] = np.minimum(cmd[:, 0], cap)
+    return cmd
+
+
 def guard_commands(
     scans,
     commands,
+    goals=None,
     radius: float = ROBOT_RADIUS,
     margin: float = MARGIN,
     horizon: float = HORIZON,
@@ -60,9 +85,14 @@ def guard_commands(
 ) -> np.ndarray:
     """`(N, 960)` scans (m, at `BEAM_ANGLES`, `MAX_RANGE` = no return) and `(N, 2)` commands (v m/s, w
     rad/s) -> `(N, 2)` float64 commands with the same w and v lowered where the arc would touch a return.
+
+    With ``goals`` (`(N, 2)` m, robot frame) v is first capped by `reach_cap`, so that the goal stays
+    reachable, and then checked against the scan.
     """
     scans = np.asarray(scans, dtype=np.float64)
     cmd = np.array(commands, dtype=np.float64, copy=True).reshape(-1, 2)
+    if goals is not None:
+        cmd = reach_cap(cmd, goals)
     if scans.ndim != 2 or scans.shape != (cmd.shape[0], N_BEAMS):
         raise ValueError(f"guard: scans {scans.shape} must be (N, {N_BEAMS}) for commands {cmd.shape}")
     if levels < 2 or steps < 1 or horizon <= 0.0 or margin < 0.0:
