@@ -4,8 +4,9 @@
         results/table2-guard/table2.json > benchmarks/results/session25-guard/compare.md
 
 Per environment (Env. a pooled) and learned method: Ar, the collision rate (static + robot + pedestrian)
-and the timeout rate, off -> on, and the log map's Ar against the paper's. Both tables must come from
-`lognav reproduce` with the same episodes, seed and action mode.
+and the timeout rate, first table -> second, and the paper's Ar. Both tables must come from `lognav
+reproduce` with the same episodes, seed and action mode, the second with `--guard` (the first may be an
+earlier guarded table: collision-only/table2.json is the guard before its reach cap).
 """
 
 from __future__ import annotations
@@ -36,8 +37,8 @@ def main(off_path: str, on_path: str) -> None:
     for key in ("episodes", "seed", "actions"):
         if off_t[key] != on_t[key]:
             raise SystemExit(f"the tables differ in {key}: {off_t[key]} / {on_t[key]}")
-    if off_t.get("guard") or not on_t.get("guard"):
-        raise SystemExit("give the table without the guard first, then the one with it")
+    if not on_t.get("guard"):
+        raise SystemExit(f"{on_path}: not a guarded table (lognav reproduce --guard); give it second")
     off, on = env_rows(off_t), env_rows(on_t)
     envs = sorted({e for e, _ in off})
     print(f"{off_t['episodes']} episodes per scenario, {off_t['actions']} actions; off -> on\n")
