@@ -150,6 +150,25 @@ def test_guard_with_goals_applies_the_reach_cap_first():
     assert guard_commands(scans, [[0.6, 0.9]]).tolist() == [[0.6, 0.9]]
 
 
+def test_a_base_that_brakes_slowly_is_checked_as_it_will_run():
+    """Full speed at a wall, the policy never slowing, a base that changes v by at most 0.5 m/s^2: the guard
+    told the limits stops the robot before the wall; the guard that assumes an instant stop hits it."""
+
+    def closest(aware: bool) -> float:
+        x, v, best = 0.0, 0.6, np.inf
+        for _ in range(40):
+            kw = {"velocity": [[v, 0.0]], "accel": (0.5, 3.0)} if aware else {}
+            cmd = guard_commands(wall_ahead(1.2 - x)[None], [[0.6, 0.0]], **kw)[0, 0]
+            v = min(max(cmd, v - 0.05), v + 0.05)  # what the base runs: 0.5 m/s^2 over 0.1 s
+            x += v * 0.1
+            best = min(best, 1.2 - x)
+        return best
+
+    assert closest(True) > ROBOT_RADIUS and closest(False) < ROBOT_RADIUS
+    slow = guard_commands(wall_ahead(0.6)[None], [[0.6, 0.0]], velocity=[[0.6, 0.0]], accel=(1.0, 3.0))
+    assert slow[0, 0] < 0.6 == guard_commands(wall_ahead(0.6)[None], [[0.6, 0.0]])[0, 0]
+
+
 def test_bad_input_is_a_clear_error():
     with pytest.raises(ValueError, match="scans"):
         guard_commands(np.full((2, 100), MAX_RANGE), [[0.1, 0.0], [0.1, 0.0]])
@@ -157,6 +176,8 @@ def test_bad_input_is_a_clear_error():
         guard_commands(np.full((1, N_BEAMS), MAX_RANGE), [[0.1, 0.0]], horizon=0.0)
     with pytest.raises(ValueError, match="goals"):
         reach_cap([[0.1, 0.0]], [[1.0, 0.0], [2.0, 0.0]])
+    with pytest.raises(ValueError, match="velocity"):
+        guard_commands(np.full((1, N_BEAMS), MAX_RANGE), [[0.1, 0.0]], accel=(1.0, 3.0))
 
 
 def test_nav_core_guards_its_command_unless_told_not_to():
@@ -172,7 +193,14 @@ def test_nav_core_guards_its_command_unless_told_not_to():
         core.on_odom(0.0, 0.0, 0.0, 0.0, "odom")
         out[guard] = core.tick(0.05)
     assert out[False][:2] == pytest.approx((0.6, 0.0)) and out[True][:2] == pytest.approx((0.15, 0.0))
-    assert NodeParams().guard is True
+    assert NodeParams().guard is True and NodeParams().guard_accel is None
+    # told the base's limits, the node checks from the odometry's measured speed: at 0.6 m/s a slower base
+    # must brake now
+    core = NavCore(make_controller("goal-seek"), NodeParams(guard_accel=(1.0, 3.0)))
+    core.on_goal(3.0, 0.0, 0.0, "odom")
+    core.on_scan(wall_ahead(0.6), *scan[1:], t=0.0)
+    core.on_odom(0.0, 0.0, 0.0, 0.0, "odom", v=0.6, w=0.0)
+    assert core.tick(0.05)[0] < 0.6
 
 
 def test_eval_guard_names_the_controller_and_refuses_scripted_ones(tmp_path):

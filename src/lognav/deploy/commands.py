@@ -38,6 +38,7 @@ def _cmd_ros_node(args) -> int:
         "max_w": args.max_w,
         "threads": args.threads,
         "guard": args.guard,
+        "guard_accel": args.guard_accel,
     }
     return run_node(cli, args.ros_args, name=args.name)
 
@@ -91,6 +92,14 @@ def add_deploy_commands(sub) -> None:
         const=False,
         default=None,
         help="send the policy's command as it is (default: the safety guard lowers v before a scan return)",
+    )
+    s.add_argument(
+        "--guard-accel",
+        type=float,
+        nargs=2,
+        metavar=("A_V", "A_W"),
+        help="the base's acceleration limits (m/s^2, rad/s^2): the guard checks each command as the base will "
+        "run it from the measured velocity (default: the base follows commands within a control period)",
     )
     s.add_argument("--name", default="lognav_controller", help="ROS node name")
     s.add_argument("ros_args", nargs="*", help=ros_help)

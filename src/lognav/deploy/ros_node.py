@@ -30,8 +30,11 @@ Parameters (private ROS params; a command-line flag, when given, wins and is wri
 w and lowers v so that the goal is never inside the robot's tightest turning circle and where the next
 ``~guard_horizon`` s (0.4) of the arc would bring the robot within ``~guard_margin`` m (0.02) of a scan
 return; ``--no-guard`` / ``_guard:=false`` sends the policy's command
-as it is). The guard assumes the base reaches a lower speed within a control period; on a base that
-brakes slower, raise ``~guard_horizon`` to its stopping time from full speed.
+as it is). Without ``~guard_accel`` the guard assumes the base reaches a lower speed within a control
+period. ``~guard_accel`` ``[a_v, a_w]`` (m/s^2, rad/s^2, the base's acceleration limits) makes it check
+each command as the base will run it from the odometry's measured (v, w): one step towards the command,
+then braking to a stop. In our simulator with a slow base the guard still kept the robots off walls and
+obstacles, but not off each other (benchmarks/results/session25-guard/, "acceleration limits").
 """
 
 from __future__ import annotations
@@ -71,6 +74,7 @@ class NodeParams:
     guard: bool = True
     guard_margin: float = MARGIN
     guard_horizon: float = HORIZON
+    guard_accel: tuple[float, float] | None = None
 
 
 PARAM_NAMES = tuple(NodeParams.__dataclass_fields__)
@@ -87,6 +91,7 @@ class NavCore:
         self._scan = None  # (ranges, angle_min, angle_increment, range_min, range_max, frame_id)
         self._scan_t = None
         self._pose = None  # (x, y, yaw)
+        self._velocity = (0.0, 0.0)  # measured (v, w) from odometry
         self._odom_t = None
         self._odom_frame = ""
         self._goal = None  # (x, y, frame_id)
@@ -100,9 +105,11 @@ class NavCore:
             self._scan = (ranges, angle_min, angle_increment, range_min, range_max, frame_id)
             self._scan_t = t
 
-    def on_odom(self, x, y, yaw, t, frame_id="") -> None:
+    def on_odom(self, x, y, yaw, t, frame_id="", v=0.0, w=0.0) -> None:
+        """Pose (odom frame) and the base's measured (v, w) (the Odometry twist; the guard's braking check)."""
         with self._lock:
             self._pose = (float(x), float(y), float(yaw))
+            self._velocity = (float(v), float(w))
             self._odom_t = t
             self._odom_frame = _frame(frame_id)
 
@@ -154,6 +161,7 @@ class NavCore:
                                 goals=[goal],
                                 margin=self.p.guard_margin,
                                 horizon=self.p.guard_horizon,
+                                **self._braking(),
                             )[0, 0]
                         )
                     self.commands += 1
@@ -161,6 +169,12 @@ class NavCore:
                 self._driving = False
             self._state = state
             return v, w, state
+
+    def _braking(self) -> dict:
+        """The guard's braking check (``~guard_accel``): the base's limits and its measured velocity."""
+        if self.p.guard_accel is None:
+            return {}
+        return {"velocity": [self._velocity], "accel": tuple(self.p.guard_accel)}
 
     def _check(self, t: float) -> str:
         if self._goal is None:
@@ -193,6 +207,20 @@ def _flag(value) -> bool:
     raise DeployError(f"lognav ros-node: ~guard must be true or false, got {value!r}")
 
 
+def _limits(value) -> list[float]:
+    """``~guard_accel``: two positive numbers (m/s^2, rad/s^2), as a list or a string "1.0 3.0"."""
+    items = value.replace(",", " ").split() if isinstance(value, str) else list(value)
+    try:
+        out = [float(x) for x in items]
+    except (TypeError, ValueError):
+        out = []
+    if len(out) != 2 or min(out) <= 0.0:
+        raise DeployError(
+            f"lognav ros-node: ~guard_accel must be two positive numbers (m/s^2, rad/s^2), got {value!r}"
+        )
+    return out
+
+
 def _frame(frame_id: str) -> str:
     return (frame_id or "").lstrip("/")
 
@@ -213,6 +241,8 @@ def resolve_params(rospy, cli: dict) -> NodeParams:
     p.lidar_yaw, p.threads = float(p.lidar_yaw), int(p.threads)
     p.guard = _flag(p.guard)
     p.guard_margin, p.guard_horizon = float(p.guard_margin), float(p.guard_horizon)
+    if p.guard_accel is not None:
+        p.guard_accel = _limits(p.guard_accel)
     for name in PARAM_NAMES:
         v = getattr(p, name)
         if v is not None:
@@ -259,8 +289,15 @@ def run_node(
     def on_odom(msg):
         q = msg.pose.pose.orientation
         pos = msg.pose.pose.position
+        twist = msg.twist.twist
         core.on_odom(
-            pos.x, pos.y, yaw_from_quaternion(q.x, q.y, q.z, q.w), rospy.get_time(), msg.header.frame_id
+            pos.x,
+            pos.y,
+            yaw_from_quaternion(q.x, q.y, q.z, q.w),
+            rospy.get_time(),
+            msg.header.frame_id,
+            v=twist.linear.x,
+            w=twist.angular.z,
         )
 
     def on_goal(msg):

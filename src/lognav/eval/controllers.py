@@ -104,7 +104,10 @@ class LearnedController:
         if self.guard:
             from lognav.sim.guard import guard_commands
 
-            a = guard_commands(world.scans, a, goals=obs["goal"][:, :2])
+            braking = {}
+            if world.accel_limits is not None:  # a base that cannot stop at once: check as it will run
+                braking = {"velocity": world.velocities, "accel": world.accel_limits}
+            a = guard_commands(world.scans, a, goals=obs["goal"][:, :2], **braking)
         return a
 
 

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lognav.sim.constants import BEAM_ANGLES, MAX_RANGE, N_BEAMS, ROBOT_RADIUS, W_MAX
+from lognav.sim.constants import BEAM_ANGLES, DT, MAX_RANGE, N_BEAMS, ROBOT_RADIUS, W_MAX
 
 MARGIN = 0.02
 """Default clearance (m) kept between the robot's disc and a return it approaches."""
@@ -77,17 +77,27 @@ def guard_commands(
     scans,
     commands,
     goals=None,
+    velocity=None,
+    accel=None,
     radius: float = ROBOT_RADIUS,
     margin: float = MARGIN,
     horizon: float = HORIZON,
     steps: int = 8,
     levels: int = 5,
+    dt: float = DT,
 ) -> np.ndarray:
     """`(N, 960)` scans (m, at `BEAM_ANGLES`, `MAX_RANGE` = no return) and `(N, 2)` commands (v m/s, w
     rad/s) -> `(N, 2)` float64 commands with the same w and v lowered where the arc would touch a return.
 
     With ``goals`` (`(N, 2)` m, robot frame) v is first capped by `reach_cap`, so that the goal stays
     reachable, and then checked against the scan.
+
+    With ``accel`` ((m/s^2, rad/s^2): the base's limits on the change of v and w) and ``velocity`` (`(N, 2)`
+    the (v, w) it runs at now), each candidate is checked as the base will execute it: the next step's
+    (v, w) is the candidate moved at most ``accel * dt`` from ``velocity``, and the arc runs for one step
+    plus the time to brake from that v to a stop (at least ``horizon``), at that constant (v, w). That
+    overstates the distance a braking robot covers (``v dt + v^2 / (2 a)`` against ``v (dt + v / a)``);
+    its path curls tighter than the arc. If no candidate is free, v = 0 asks for the hardest braking.
     """
     scans = np.asarray(scans, dtype=np.float64)
     cmd = np.array(commands, dtype=np.float64, copy=True).reshape(-1, 2)
@@ -101,8 +111,27 @@ def guard_commands(
             f"{levels}, {steps}, {horizon}, {margin})"
         )
     v = np.maximum(cmd[:, 0], 0.0)
+    fractions = np.linspace(1.0, 0.0, levels)[:-1]  # (L,) the last level, 0, is always free
+    v_try = v[:, None] * fractions[None, :]  # (N, L)
+    w_try = np.broadcast_to(cmd[:, 1:2], v_try.shape)
+    if accel is None:
+        t = horizon * np.arange(1, steps + 1) / steps  # (K,)
+        reach = float(v.max(initial=0.0)) * horizon
+    else:
+        a_v, a_w = (float(x) for x in accel)
+        now = np.asarray(velocity, dtype=np.float64).reshape(-1, 2) if velocity is not None else None
+        if now is None or now.shape != cmd.shape or a_v <= 0.0 or a_w <= 0.0:
+            raise ValueError(
+                f"guard: accel {accel} needs positive limits and velocity (N, 2) for {cmd.shape}"
+            )
+        v_try = np.clip(v_try, (now[:, 0] - a_v * dt)[:, None], (now[:, 0] + a_v * dt)[:, None])
+        w_try = np.clip(w_try, (now[:, 1] - a_w * dt)[:, None], (now[:, 1] + a_w * dt)[:, None])
+        h = np.maximum(horizon, dt + v_try / a_v)  # (N, L): one step, then braking to a stop
+        k = int(np.ceil(steps * h.max() / horizon))
+        t = h[..., None] * np.arange(1, k + 1) / k  # (N, L, K)
+        reach = float((v_try * h).max(initial=0.0))
     clear = radius + margin
-    reach = float(v.max(initial=0.0)) * horizon + clear  # no return farther than this can be touched
+    reach += clear  # no return farther than this can be touched
     near = (scans < MAX_RANGE) & (scans < reach)
     cols = np.flatnonzero(near.any(axis=0))
     if cols.size == 0:
@@ -110,9 +139,7 @@ def guard_commands(
     r = np.where(near[:, cols], scans[:, cols], FAR)  # (N, P); FAR: not a point for this robot
     px = r * np.cos(BEAM_ANGLES[cols])
     py = r * np.sin(BEAM_ANGLES[cols])
-    fractions = np.linspace(1.0, 0.0, levels)[:-1]  # (L,) the last level, 0, is always free
-    t = horizon * np.arange(1, steps + 1) / steps  # (K,)
-    x, y = arc_points(v[:, None, None] * fractions[None, :, None], cmd[:, 1, None, None], t)  # (N, L, K)
+    x, y = arc_points(v_try[..., None], w_try[..., None], t)  # (N, L, K)
     d2 = (x[..., None] - px[:, None, None, :]) ** 2 + (y[..., None] - py[:, None, None, :]) ** 2
     closer = (d2 < clear * clear) & (d2 < (r * r)[:, None, None, :])  # (N, L, K, P)
     free = ~closer.any(axis=(2, 3))  # (N, L)
