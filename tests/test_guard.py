@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from test_eval_cli import tiny_checkpoint
 
 from lognav.sim.constants import BEAM_ANGLES, MAX_RANGE, N_BEAMS, ROBOT_RADIUS, V_MAX, W_MAX
 from lognav.sim.guard import HORIZON, MARGIN, arc_points, guard_commands, reach_cap
@@ -206,7 +207,6 @@ def test_nav_core_guards_its_command_unless_told_not_to():
 def test_eval_guard_names_the_controller_and_refuses_scripted_ones(tmp_path):
     from lognav.eval.controllers import PolicyLoadError, make_controller
     from lognav.eval.runner import evaluate
-    from test_eval_cli import tiny_checkpoint
 
     ckpt = tiny_checkpoint(tmp_path / "angular-test.pt")
     plain, guarded = make_controller(str(ckpt)), make_controller(str(ckpt), guard=True)
@@ -220,7 +220,6 @@ def test_eval_guard_names_the_controller_and_refuses_scripted_ones(tmp_path):
 
 def test_reproduce_with_the_guard_labels_the_learned_rows_and_leaves_orca_alone(tmp_path, capsys):
     from lognav.eval.reproduce import reproduce
-    from test_eval_cli import tiny_checkpoint
 
     models = tmp_path / "models"
     models.mkdir()
