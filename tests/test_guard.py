@@ -234,3 +234,16 @@ def test_reproduce_with_the_guard_labels_the_learned_rows_and_leaves_orca_alone(
     assert len(ang) == 4 and all(r["collision_static"] == 0.0 for r in ang)
     orca = [(r["scenario"], r["Ar"]) for r in rows if r["method"] == "ORCA (privileged)"]
     assert orca == [(r["scenario"], r["Ar"]) for r in plain if r["method"] == "ORCA (privileged)"]
+
+
+def test_node_params_for_the_guard_parse_or_say_what_is_wrong():
+    from lognav.deploy.errors import DeployError
+    from lognav.deploy.ros_node import _flag, _limits
+
+    assert [_flag(x) for x in (True, "false", "On", 0, "1")] == [True, False, True, False, True]
+    assert (
+        _limits("1.0 3") == [1.0, 3.0] and _limits([0.5, 2.0]) == [0.5, 2.0] and _limits("1,3") == [1.0, 3.0]
+    )
+    for bad, call in (("maybe", _flag), ("1.0", _limits), ([1.0, -2.0], _limits), ("a b", _limits)):
+        with pytest.raises(DeployError, match="~guard"):
+            call(bad)

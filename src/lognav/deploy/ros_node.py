@@ -29,12 +29,12 @@ Parameters (private ROS params; a command-line flag, when given, wins and is wri
 ``~guard`` (true: every command, after the clamps, passes `lognav.sim.guard.guard_commands`, which keeps
 w and lowers v so that the goal is never inside the robot's tightest turning circle and where the next
 ``~guard_horizon`` s (0.4) of the arc would bring the robot within ``~guard_margin`` m (0.02) of a scan
-return; ``--no-guard`` / ``_guard:=false`` sends the policy's command
-as it is). Without ``~guard_accel`` the guard assumes the base reaches a lower speed within a control
-period. ``~guard_accel`` ``[a_v, a_w]`` (m/s^2, rad/s^2, the base's acceleration limits) makes it check
-each command as the base will run it from the odometry's measured (v, w): one step towards the command,
-then braking to a stop. In our simulator with a slow base the guard still kept the robots off walls and
-obstacles, but not off each other (benchmarks/results/session25-guard/, "acceleration limits").
+return; ``--no-guard`` / ``_guard:=false`` sends the policy's command as it is). Without ``~guard_accel``
+the guard assumes the base reaches a lower speed within a control period. ``~guard_accel`` ``[a_v, a_w]``
+(m/s^2, rad/s^2, the base's acceleration limits) makes it check each command as the base will run it from
+the odometry's measured (v, w): one step towards the command, then braking to a stop. In our simulator
+with a slow base the guard still kept the robots off walls and obstacles, but not off each other
+(benchmarks/results/session25-guard/, "acceleration limits").
 """
 
 from __future__ import annotations
