@@ -17,6 +17,7 @@ import numpy as np
 
 from lognav.errors import LognavError
 from lognav.sim import goal_seek
+from lognav.sim.guard import guard_commands
 
 
 class Controller(Protocol):
@@ -102,8 +103,6 @@ class LearnedController:
                 f"policy {self.name} returned actions of shape {a.shape}, expected ({world.n}, 2)"
             )
         if self.guard:
-            from lognav.sim.guard import guard_commands
-
             braking = {}
             if world.accel_limits is not None:  # a base that cannot stop at once: check as it will run
                 braking = {"velocity": world.velocities, "accel": world.accel_limits}
