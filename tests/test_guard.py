@@ -204,6 +204,18 @@ def test_nav_core_guards_its_command_unless_told_not_to():
     assert core.tick(0.05)[0] < 0.6
 
 
+def test_the_python_controller_can_guard_its_commands_too():
+    from lognav.deploy.controller import make_controller
+
+    step = float(BEAM_ANGLES[1] - BEAM_ANGLES[0])
+    out = {}
+    for guard in (False, True):
+        ctl = make_controller("goal-seek", guard=guard)  # blind to the wall
+        ctl.reset()
+        out[guard] = ctl.act(wall_ahead(0.30), -math.pi / 2, step, MAX_RANGE, (3.0, 0.0))
+    assert out[False] == pytest.approx((0.6, 0.0)) and out[True] == pytest.approx((0.15, 0.0))
+
+
 def test_eval_guard_names_the_controller_and_refuses_scripted_ones(tmp_path):
     from lognav.eval.controllers import PolicyLoadError, make_controller
     from lognav.eval.runner import evaluate

@@ -38,12 +38,17 @@ from lognav.deploy.errors import DeployError
 from lognav.deploy.onnx_policy import OnnxPolicy
 from lognav.deploy.scan import resample
 from lognav.sim.constants import BEAM_ANGLES, GOAL_TOLERANCE, MAX_RANGE, ROBOT_RADIUS, V_MAX, W_MAX
+from lognav.sim.guard import guard_commands
 
 
 class ScanController:
     """Common part: input checks, resampling, the goal stop. Subclasses implement ``_command``."""
 
     name = "scan-controller"
+    guard = False
+    """True: every command passes `lognav.sim.guard.guard_commands` with the goal (reach cap, collision
+    check on the resampled scan); `make_controller(..., guard=True)`. `lognav ros-node` guards on its own
+    (after its clamps), so its controller leaves this off."""
     v_max = V_MAX
     w_max = W_MAX
     dt = 0.1
@@ -86,6 +91,8 @@ class ScanController:
         w = float(min(max(w, -self.w_max), self.w_max))
         if not (math.isfinite(v) and math.isfinite(w)):  # pragma: no cover - a broken policy file
             return 0.0, 0.0
+        if self.guard:
+            v = float(guard_commands(scan[None, :], [(v, w)], goals=[g])[0, 0])
         return v, w
 
     def _observe(self, scan: np.ndarray, goal: np.ndarray) -> None:
@@ -242,18 +249,22 @@ class ReactiveController(ScanController):
 
 
 def make_controller(
-    spec: str | Path, goal_tolerance: float | None = None, threads: int = 1
+    spec: str | Path, goal_tolerance: float | None = None, threads: int = 1, guard: bool = False
 ) -> ScanController:
-    """``"goal-seek"``, ``"reactive"`` or the path of an exported ``.onnx`` policy -> a controller."""
+    """``"goal-seek"``, ``"reactive"`` or the path of an exported ``.onnx`` policy -> a controller;
+    ``guard=True`` passes its commands through the safety guard (`ScanController.guard`)."""
     s = str(spec)
     if s in ("goal-seek", "goal_seek", "goalseek"):
-        return GoalSeekController(goal_tolerance)
-    if s == "reactive":
-        return ReactiveController(goal_tolerance)
-    p = Path(s)
-    if p.suffix.lower() == ".pt":
-        raise DeployError(
-            f"{p}: a torch checkpoint; the robot side runs ONNX - export it first: "
-            f"lognav export --policy {p} --out {p.with_suffix('.onnx')}"
-        )
-    return Controller(p, goal_tolerance=goal_tolerance, threads=threads)
+        ctl: ScanController = GoalSeekController(goal_tolerance)
+    elif s == "reactive":
+        ctl = ReactiveController(goal_tolerance)
+    else:
+        p = Path(s)
+        if p.suffix.lower() == ".pt":
+            raise DeployError(
+                f"{p}: a torch checkpoint; the robot side runs ONNX - export it first: "
+                f"lognav export --policy {p} --out {p.with_suffix('.onnx')}"
+            )
+        ctl = Controller(p, goal_tolerance=goal_tolerance, threads=threads)
+    ctl.guard = guard
+    return ctl
