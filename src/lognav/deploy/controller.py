@@ -38,7 +38,7 @@ from lognav.deploy.errors import DeployError
 from lognav.deploy.onnx_policy import OnnxPolicy
 from lognav.deploy.scan import resample
 from lognav.sim.constants import BEAM_ANGLES, GOAL_TOLERANCE, MAX_RANGE, ROBOT_RADIUS, V_MAX, W_MAX
-from lognav.sim.guard import guard_commands
+from lognav.sim.guard import guard_command
 
 
 class ScanController:
@@ -92,7 +92,7 @@ class ScanController:
         if not (math.isfinite(v) and math.isfinite(w)):  # pragma: no cover - a broken policy file
             return 0.0, 0.0
         if self.guard:
-            v = float(guard_commands(scan[None, :], [(v, w)], goals=[g])[0, 0])
+            v = guard_command(scan, v, w, g)
         return v, w
 
     def _observe(self, scan: np.ndarray, goal: np.ndarray) -> None:

@@ -45,7 +45,7 @@ from dataclasses import dataclass
 
 from lognav.deploy.controller import ScanController, make_controller
 from lognav.deploy.errors import DeployError
-from lognav.sim.guard import HORIZON, MARGIN, guard_commands
+from lognav.sim.guard import HORIZON, MARGIN, guard_command
 
 STATES = (
     "no_goal",
@@ -154,15 +154,14 @@ class NavCore:
                     if self.p.max_w is not None:
                         w = max(-float(self.p.max_w), min(w, float(self.p.max_w)))
                     if self.p.guard:
-                        v = float(
-                            guard_commands(
-                                self.ctl.last_scan[None, :],
-                                [(v, w)],
-                                goals=[goal],
-                                margin=self.p.guard_margin,
-                                horizon=self.p.guard_horizon,
-                                **self._braking(),
-                            )[0, 0]
+                        v = guard_command(
+                            self.ctl.last_scan,
+                            v,
+                            w,
+                            goal,
+                            margin=self.p.guard_margin,
+                            horizon=self.p.guard_horizon,
+                            **self._braking(),
                         )
                     self.commands += 1
             elif state != "arrived":
@@ -174,7 +173,7 @@ class NavCore:
         """The guard's braking check (``~guard_accel``): the base's limits and its measured velocity."""
         if self.p.guard_accel is None:
             return {}
-        return {"velocity": [self._velocity], "accel": tuple(self.p.guard_accel)}
+        return {"velocity": self._velocity, "accel": tuple(self.p.guard_accel)}
 
     def _check(self, t: float) -> str:
         if self._goal is None:

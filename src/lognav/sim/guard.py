@@ -147,3 +147,14 @@ def guard_commands(
     scale = np.append(fractions, 0.0)[first]
     cmd[:, 0] = v * scale
     return cmd
+
+
+def guard_command(scan, v: float, w: float, goal, velocity=None, **options) -> float:
+    """One robot: a `(960,)` scan, its command and its goal (x, y robot frame) -> the guarded v (float).
+
+    `guard_commands` on a batch of one, for the robot side (`ScanController`, `lognav ros-node`);
+    ``velocity`` is the measured (v, w) for the braking check, ``options`` the rest of its keywords.
+    """
+    if velocity is not None:
+        options["velocity"] = [velocity]
+    return float(guard_commands(np.asarray(scan)[None, :], [(v, w)], goals=[goal], **options)[0, 0])
