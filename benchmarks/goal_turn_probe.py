@@ -27,8 +27,9 @@ BEARINGS_DEG = (45, 90, 135, -45, -90, -135)
 SPACING = 9.0
 
 
-def probe_scenario(heading: float = 0.0) -> Scenario:
-    """`len(DISTANCES) * len(BEARINGS_DEG)` robots on a 9 m grid, each with its goal at (d, b)."""
+def probe_scenario(heading: float = 0.0) -> tuple[Scenario, list[tuple[float, int]]]:
+    """`(scenario, cases)`: `len(DISTANCES) * len(BEARINGS_DEG)` robots on a 9 m grid, all facing `heading`
+    (rad), robot k with its goal at `cases[k] = (d m, b degrees)` in its own frame."""
     starts, goals = [], []
     cases = [(d, b) for d in DISTANCES for b in BEARINGS_DEG]
     cols = 6

@@ -139,3 +139,20 @@ def test_narrow_length_variants_scale_only_x(tmp_path):
     np.testing.assert_allclose(s065.walls[:, [0, 2]], 0.65 * base.walls[:, [0, 2]])
     np.testing.assert_array_equal(s065.walls[:, [1, 3]], base.walls[:, [1, 3]])  # the width stays 1.8 m
     assert s065.n == base.n == 6 and len(s065.circles) + len(s065.polygons) == 3
+
+
+def test_goal_turn_probe_places_each_goal_where_its_case_says_and_goal_seek_reaches_all():
+    import numpy as np
+
+    from lognav.sensing import goal_features
+    from lognav.sim import World
+
+    probe = load_script("goal_turn_probe")
+    scenario, cases = probe.probe_scenario(heading=0.7)
+    world = World(scenario, seed=0)
+    g = goal_features(world.poses, world.goals)
+    np.testing.assert_allclose(np.hypot(g[:, 0], g[:, 1]), [d for d, _ in cases], atol=1e-6)
+    np.testing.assert_allclose(np.rad2deg(g[:, 2]), [b for _, b in cases], atol=1e-4)
+    assert np.all(world.scans == world.max_range)  # 9 m apart: no robot sees another
+    r = probe.run("goal-seek", sampled=False, episodes=1)
+    assert r["arrive"] == 1.0 and r["orbit"] == 0.0
