@@ -156,3 +156,28 @@ def test_goal_turn_probe_places_each_goal_where_its_case_says_and_goal_seek_reac
     assert np.all(world.scans == world.max_range)  # 9 m apart: no robot sees another
     r = probe.run("goal-seek", sampled=False, episodes=1)
     assert r["arrive"] == 1.0 and r["orbit"] == 0.0
+
+
+def test_encounter_probe_pairs_meet_at_the_crossing_and_goal_seek_collides_when_on_time():
+    import numpy as np
+
+    from lognav.sim import World
+
+    probe = load_script("encounter_probe")
+    scenario, cases = probe.encounter_scenario()
+    world = World(scenario, seed=0)
+    p, g = world.poses, world.goals
+    for k, (angle, _side, shift) in enumerate(cases):
+        a, b = 2 * k, 2 * k + 1
+        crossing = (p[a, :2] + g[a]) / 2  # A's line: start 3 m before, goal 3 m past
+        np.testing.assert_allclose(np.linalg.norm(crossing - p[b, :2]), probe.LEG + shift, atol=1e-9)
+        hb = np.array([np.cos(p[b, 2]), np.sin(p[b, 2])])
+        np.testing.assert_allclose(np.degrees(np.arccos(np.clip(hb[0], -1, 1))), angle, atol=1e-6)
+        np.testing.assert_allclose(g[b], crossing + probe.LEG * hb, atol=1e-9)
+    pair = np.arange(world.n) // 2  # starts and goals (paths run between them) out of other pairs' range
+    ends = np.concatenate([p[:, :2], g])
+    gaps = np.linalg.norm(ends[:, None] - ends[None], axis=2)
+    other = np.tile(pair, 2)[:, None] != np.tile(pair, 2)[None]
+    assert gaps[other].min() > world.max_range + 2 * world.radius
+    r = probe.run("goal-seek", sampled=False, episodes=1)  # blind driving collides whenever both are on time
+    assert r["by_angle"][180]["pair_collided"] == 1.0 and r["pair_collided"] > 0.5
