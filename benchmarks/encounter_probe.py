@@ -44,9 +44,8 @@ def encounter_scenario() -> tuple[Scenario, list[tuple[int, int, float]]]:
         ox, oy = (k % cols) * SPACING, (k // cols) * SPACING  # the crossing point
         starts.append((ox - LEG, oy, 0.0))
         goals.append((ox + LEG, oy))
-        # B's heading: A's heading turned by c, towards A's line from the side `side`
-        hb = side * np.deg2rad(c) if c != 180 else np.pi
-        hb = -hb if c != 180 else hb
+        # B's heading: c away from A's (+x), towards A's line from `side` (from the left, +1: turned clockwise)
+        hb = np.pi if c == 180 else -side * np.deg2rad(c)
         d = np.array([np.cos(hb), np.sin(hb)])
         back = LEG + s
         starts.append((ox - back * d[0], oy - back * d[1], float(hb)))
