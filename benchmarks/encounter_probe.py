@@ -20,6 +20,7 @@ import json
 import numpy as np
 
 from lognav.eval.controllers import make_controller
+from lognav.eval.runner import run_episode
 from lognav.scenarios.schema import Scenario
 from lognav.sim.world import World
 
@@ -67,16 +68,10 @@ def run(policy: str, sampled: bool, episodes: int) -> dict:
     scenario, cases = encounter_scenario()
     collided, arrived, closest = [], [], []
     for ep in range(episodes):
-        world = World(scenario, seed=ep)
-        ctl.reset(world)
-        gap = np.full(len(cases), np.inf)
-        while not world.done:
-            world.step(ctl.act(world))
-            p = world.poses[:, :2]
-            gap = np.minimum(gap, np.linalg.norm(p[0::2] - p[1::2], axis=1))
-        collided.append(world.collided.reshape(-1, 2).any(axis=1))
-        arrived.append(world.arrived.reshape(-1, 2).mean(axis=1))
-        closest.append(gap)
+        rec, trails = run_episode(World(scenario, seed=ep), ctl, seed=ep, keep_trails=True)  # (T + 1, N, 2)
+        collided.append(rec.collided.reshape(-1, 2).any(axis=1))
+        arrived.append(rec.arrived.reshape(-1, 2).mean(axis=1))
+        closest.append(np.linalg.norm(trails[:, 0::2] - trails[:, 1::2], axis=2).min(axis=0))
     collided, arrived, closest = map(np.asarray, (collided, arrived, closest))
     out = {"policy": policy, "sampled": sampled, "episodes": episodes, "by_angle": {}}
     for c in ANGLES_DEG:

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from lognav.eval.controllers import make_controller
+from lognav.eval.runner import run_episode
 from lognav.scenarios.schema import Scenario
 from lognav.sim.constants import GOAL_TOLERANCE
 from lognav.sim.world import World
@@ -58,17 +59,13 @@ def run(policy: str, sampled: bool, episodes: int, guard: bool = False) -> dict:
     for ep in range(episodes):
         scenario, cases = probe_scenario(heading=0.7 * ep)
         world = World(scenario, seed=ep)
-        ctl.reset(world)
-        path = [world.poses[:, :2].copy()]
-        while not world.done:
-            world.step(ctl.act(world))
-            path.append(world.poses[:, :2].copy())
-        if ep == 0:  # the first heading's paths, relative to each start: (T, 24, 2) m
-            first_paths = np.asarray(path) - world.starts[None, :, :2]
+        rec, trails = run_episode(world, ctl, seed=ep, keep_trails=True)
+        if ep == 0:  # the first heading's paths, relative to each start: (T + 1, 24, 2) m
+            first_paths = trails - world.starts[None, :, :2]
             first_goals = world.goals - world.starts[:, :2]
-        arrived.append(world.arrived.copy())
-        orbit.append(~world.arrived & (world.path_length > 3.0))
-        times.append(np.where(world.arrived, world.finish_step * world.dt, np.nan))
+        arrived.append(rec.arrived)
+        orbit.append(~rec.arrived & (rec.path_length > 3.0))
+        times.append(np.where(rec.arrived, rec.finish_step * rec.dt, np.nan))
     arrived, orbit = np.asarray(arrived), np.asarray(orbit)
     by_case = arrived.mean(axis=0)
     out = {

@@ -16,6 +16,7 @@ import sys
 from pathlib import Path
 
 from lognav.eval.controllers import make_controller
+from lognav.eval.runner import run_episode
 from lognav.sim.world import World
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -25,13 +26,11 @@ spec.loader.exec_module(probe)
 
 
 def pairs_arrive(checkpoint: Path) -> float:
-    ctl = make_controller(str(checkpoint), deterministic=True)
     scenario, _ = probe.encounter_scenario()
-    world = World(scenario, seed=0)
-    ctl.reset(world)
-    while not world.done:
-        world.step(ctl.act(world))
-    return float(world.arrived.mean())
+    rec, _ = run_episode(
+        World(scenario, seed=0), make_controller(str(checkpoint), deterministic=True), seed=0
+    )
+    return float(rec.arrived.mean())
 
 
 def main() -> None:
