@@ -307,6 +307,22 @@ def test_controller_history_and_goal_stop(logmap_export):
     assert (ctl.last_frames[0] == ctl.last_frames[2]).all()  # reset refilled the history
 
 
+def test_tanh_mean_squash_travels_from_checkpoint_to_onnx(tmp_path):
+    from lognav.policy.checkpoint import build_model
+
+    model = ActorCritic("logmap", ENCODERS["logmap"].frame_shape, 3, mean_squash="tanh")
+    rec = model_record(model)
+    assert build_model(rec).mean_squash == "tanh"
+    old = {k: v for k, v in rec.items() if k != "mean_squash"}  # a checkpoint from before session 27
+    assert build_model(old).mean_squash == "none"
+    torch.nn.init.normal_(model.actor.head.weight, 0.0, 1.0)  # means far past the box before the tanh
+    r = export_onnx(model, tmp_path / "tanh.onnx")
+    assert r["max_abs_diff_command"] <= TOLERANCE and r["max_abs_diff_raw"] <= TOLERANCE
+    frames, goal = random_observations(model, 64, np.random.default_rng(5))
+    _, raw = load_onnx_policy(tmp_path / "tanh.onnx").run_raw(frames, goal)
+    assert np.abs(raw).max() <= 1.0
+
+
 def test_frame_stride_travels_from_checkpoint_to_onnx_and_controller(tmp_path):
     from lognav.policy.checkpoint import build_model
 

@@ -182,6 +182,29 @@ def test_frame_stride_reaches_the_workers_the_demonstrations_and_the_checkpoint(
     assert tiny().frame_stride == 1  # off by default: the paper's consecutive frames
 
 
+def test_tanh_mean_squash_keeps_the_raw_mean_in_the_box_and_travels_in_the_checkpoint(tmp_path):
+    torch.manual_seed(0)
+    frames, goal = torch.randn(16, 3, 48, 48) * 50.0, torch.randn(16, 3) * 50.0
+    plain = ActorCritic("logmap", (48, 48), 3, (8, 16, 32))
+    squashed = ActorCritic("logmap", (48, 48), 3, (8, 16, 32), mean_squash="tanh")
+    squashed.load_state_dict(plain.state_dict())  # same weights: tanh adds no parameters
+    for net in (plain, squashed):
+        torch.nn.init.normal_(net.actor.head.weight, 0.0, 1.0)  # large outputs
+    squashed.load_state_dict(plain.state_dict())
+    with torch.no_grad():
+        raw, bounded = plain.dist(frames, goal).mean, squashed.dist(frames, goal).mean
+    assert raw.abs().max() > 1.5  # the unbounded mean leaves the box ...
+    assert bounded.abs().max() <= 1.0  # ... the squashed one cannot
+    torch.testing.assert_close(bounded, torch.tanh(raw))
+    with pytest.raises(ValueError, match="mean_squash"):
+        ActorCritic("logmap", (48, 48), mean_squash="sigmoid")
+    Trainer(tiny(epochs=1, mean_squash="tanh"), tmp_path).train(progress=False)
+    pol = load_policy(tmp_path / "best.pt")
+    assert pol.model.mean_squash == "tanh" and pol.model.actor.out_tanh
+    assert yaml.safe_load((tmp_path / "config.yaml").read_text())["mean_squash"] == "tanh"
+    assert tiny().mean_squash == "none"  # off by default: every shipped model
+
+
 @pytest.mark.parametrize("bf16", [False, True])
 def test_same_seed_gives_the_same_run_bit_for_bit(tmp_path, bf16):
     """What `lognav train` on a fresh clone relies on to retrain the shipped model (seed in the config)."""

@@ -45,19 +45,22 @@ def model_record(model: ActorCritic) -> dict:
         "n_frames": model.n_frames,
         "frame_stride": model.frame_stride,
         "channels": list(model.channels),
+        "mean_squash": model.mean_squash,
         "model": model.state_dict(),
     }
 
 
 def architecture(record: dict) -> dict:
     """The `ActorCritic` keyword arguments of a checkpoint record (method, frame_shape, n_frames, channels,
-    frame_stride; checkpoints before session 8 have no frame_stride: 1)."""
+    frame_stride, mean_squash; checkpoints before session 8 have no frame_stride: 1, before session 27 no
+    mean_squash: "none")."""
     return {
         "method": record["method"],
         "frame_shape": tuple(record["frame_shape"]),
         "n_frames": record["n_frames"],
         "channels": tuple(record["channels"]),
         "frame_stride": int(record.get("frame_stride", 1)),
+        "mean_squash": str(record.get("mean_squash", "none")),
     }
 
 

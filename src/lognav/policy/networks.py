@@ -9,6 +9,10 @@ in channels_last order at run time (same numbers, faster CPU kernels). Channel w
 Range methods (sensor: `(B, 3, 960)`, angular: `(B, 3, 48)`): Fan et al.'s trunk, Conv1d(32, k5, s2) ->
 Conv1d(32, k3, s2) -> FC 256 -> concatenate goal -> FC 128 -> head.
 The goal features (x, y in m, bearing in rad) are scaled by `GOAL_SCALE` before the concatenation.
+`mean_squash="tanh"` (session 27 trial) ends the actor with a tanh, so the raw action mean stays inside the
+clip box (-1, 1)^2: after `to_command` that is v = 0.6 sigmoid(2 z) and w = 0.9 tanh(z), the bounded means
+of Long et al. 2018 / Fan et al. 2020 (sigmoid for v, tanh for w). "none" (the default, every shipped
+model) leaves the mean unbounded.
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
+MEAN_SQUASHES = ("none", "tanh")
 MAP_METHODS = ("logmap", "logpolar", "logmap360", "logmapmax", "gridmap")
 RANGE_METHODS = ("sensor", "angular")
 METHODS = MAP_METHODS + RANGE_METHODS
@@ -32,9 +37,16 @@ class MapNet(nn.Module):
     """Conv trunk on `(B, k, 48, 48)` maps + goal `(B, 3)` -> `(B, out_dim)`."""
 
     def __init__(
-        self, out_dim: int, n_frames: int = 3, size: int = 48, channels=(16, 32, 64), hidden: int = 512
+        self,
+        out_dim: int,
+        n_frames: int = 3,
+        size: int = 48,
+        channels=(16, 32, 64),
+        hidden: int = 512,
+        out_tanh: bool = False,
     ):
         super().__init__()
+        self.out_tanh = bool(out_tanh)  # tanh on the head's output (no weights)
         layers, c_in = [], n_frames
         for c in channels:
             # max-pool before ReLU: the same function (ReLU is monotone), ReLU on 4x fewer values
@@ -49,14 +61,18 @@ class MapNet(nn.Module):
     def forward(self, frames: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
         # channels_last: the conv and pool kernels run 2x faster on CPU (measured, DESIGN section 7)
         h = self.fc1(self.conv(frames.contiguous(memory_format=torch.channels_last)))
-        return self.head(self.fc2(torch.cat([h, goal * GOAL_SCALE.to(goal.device)], dim=1)))
+        out = self.head(self.fc2(torch.cat([h, goal * GOAL_SCALE.to(goal.device)], dim=1)))
+        return torch.tanh(out) if self.out_tanh else out
 
 
 class RangeNet(nn.Module):
     """1D conv trunk on `(B, k, L)` ranges + goal `(B, 3)` -> `(B, out_dim)` (Fan et al. 2020)."""
 
-    def __init__(self, out_dim: int, n_frames: int = 3, length: int = 960, hidden=(256, 128)):
+    def __init__(
+        self, out_dim: int, n_frames: int = 3, length: int = 960, hidden=(256, 128), out_tanh: bool = False
+    ):
         super().__init__()
+        self.out_tanh = bool(out_tanh)  # tanh on the head's output (no weights)
         self.conv = nn.Sequential(
             nn.Conv1d(n_frames, 32, 5, 2), nn.ReLU(), nn.Conv1d(32, 32, 3, 2), nn.ReLU(), nn.Flatten()
         )
@@ -68,14 +84,17 @@ class RangeNet(nn.Module):
 
     def forward(self, frames: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
         h = self.fc1(self.conv(frames))
-        return self.head(self.fc2(torch.cat([h, goal * GOAL_SCALE.to(goal.device)], dim=1)))
+        out = self.head(self.fc2(torch.cat([h, goal * GOAL_SCALE.to(goal.device)], dim=1)))
+        return torch.tanh(out) if self.out_tanh else out
 
 
-def make_net(method: str, out_dim: int, frame_shape: tuple[int, ...], n_frames: int, channels) -> nn.Module:
+def make_net(
+    method: str, out_dim: int, frame_shape: tuple[int, ...], n_frames: int, channels, out_tanh: bool = False
+) -> nn.Module:
     if method in MAP_METHODS:
-        return MapNet(out_dim, n_frames, frame_shape[-1], tuple(channels))
+        return MapNet(out_dim, n_frames, frame_shape[-1], tuple(channels), out_tanh=out_tanh)
     if method in RANGE_METHODS:
-        return RangeNet(out_dim, n_frames, frame_shape[-1])
+        return RangeNet(out_dim, n_frames, frame_shape[-1], out_tanh=out_tanh)
     raise ValueError(f"unknown method '{method}': choose one of {', '.join(METHODS)}")
 
 
@@ -95,14 +114,18 @@ class ActorCritic(nn.Module):
         channels=(16, 32, 64),
         log_std_init=-0.5,
         frame_stride: int = 1,
+        mean_squash: str = "none",
     ):
         super().__init__()
+        if mean_squash not in MEAN_SQUASHES:
+            raise ValueError(f"unknown mean_squash '{mean_squash}': choose one of {', '.join(MEAN_SQUASHES)}")
+        self.mean_squash = mean_squash
         self.method = method
         self.frame_shape = tuple(frame_shape)
         self.n_frames = n_frames
         self.frame_stride = int(frame_stride)  # steps between the stacked frames (not a weight)
         self.channels = tuple(channels)
-        self.actor = make_net(method, 2, self.frame_shape, n_frames, channels)
+        self.actor = make_net(method, 2, self.frame_shape, n_frames, channels, out_tanh=mean_squash == "tanh")
         self.critic = make_net(method, 1, self.frame_shape, n_frames, channels)
         self.log_std = nn.Parameter(torch.full((2,), float(log_std_init)))
         nn.init.orthogonal_(self.actor.head.weight, 0.01)

@@ -135,6 +135,11 @@ class TrainConfig(_Strict):
         "(ours, session 15 trial: the shortest path round the walls, lognav.envs.reward.GoalDistance)",
     )
     log_std_init: float = Field(default=-0.5, description="ours: initial std 0.61 in raw-action units")
+    mean_squash: Literal["none", "tanh"] = Field(
+        default="none",
+        description="'none' (ours, unbounded action mean) or 'tanh' (session 27 trial: the mean kept inside "
+        "the clip box, i.e. sigmoid v / tanh w as in Long et al. 2018; lognav.policy.networks)",
+    )
     channels: list[int] = Field(
         default=[16, 32, 64], min_length=3, max_length=3, description="map conv widths"
     )
