@@ -86,6 +86,13 @@ def test_card_names_a_frame_stride_only_when_it_is_not_the_papers():
     assert stride_note(3) == " (3 steps = 0.3 s apart)"
 
 
+def test_card_names_a_mean_squash_only_when_there_is_one():
+    from lognav.ship import squash_note
+
+    assert squash_note("none") == ""
+    assert "tanh" in squash_note("tanh")
+
+
 def test_cards_rewrites_only_the_evaluation_section_with_each_table(tmp_path, capsys):
     base = {
         "env": "Env. e",

@@ -50,6 +50,11 @@ def stride_note(stride: int) -> str:
     return "" if int(stride) == 1 else f" ({int(stride)} steps = {DT * int(stride):.1f} s apart)"
 
 
+def squash_note(squash: str) -> str:
+    """The card's words for the action mean's squash (nothing for the unbounded mean, every shipped model)."""
+    return "" if squash == "none" else f", action mean squashed by a {squash} (inside the clip box)"
+
+
 def hardware() -> dict:
     """The machine this runs on: CPU model, logical cores, Python and torch versions."""
     import torch
@@ -239,7 +244,7 @@ def ship(
         f"- files: {', '.join(f'`{k}` ({v / 1e6:.2f} MB)' for k, v in sizes.items())}, `{name}.md`",
         f"- method `{method}`, frames {best['n_frames']} x {tuple(best['frame_shape'])}"
         f"{stride_note(best.get('frame_stride', 1))}, CNN channels "
-        f"{tuple(best['channels'])}",
+        f"{tuple(best['channels'])}{squash_note(best.get('mean_squash', 'none'))}",
         f"- seed {cfg.get('seed')}; trained {latest['epoch']} epochs = {latest['samples']:,} samples in "
         f"{latest['wall_time'] / 60:.1f} min of training wall time (test episodes included)",
         f"- shipped checkpoint: epoch {best['epoch']} ({best['samples']:,} samples, "

@@ -103,7 +103,8 @@ class ActorCritic(nn.Module):
 
     The policy outputs the mean of a Gaussian over a raw action `a` in R^2; `to_command` maps it to
     (v, w) (see `lognav.policy.actions`). Log-probabilities are those of the raw `a`, which is what PPO
-    stores, so the ratio is exact whatever the mapping does.
+    stores, so the ratio is exact whatever the mapping does. `mean_squash="tanh"` bounds that mean to
+    (-1, 1)^2 (module docstring); the default "none" leaves it unbounded.
     """
 
     def __init__(

@@ -1,0 +1,69 @@
+"""Session 27's tanh-mean trial against the shipped Comb1 recipe's draws of the same seeds (sampled, 50 ep).
+
+    python benchmarks/results/session27-tanh-mean/summarize.py
+
+Reads each trial run's `eval_sampled_50ep.json`, `probe.json` (goal-turn probe, mean action) and
+`encounter.json` (encounter probe, sampled) here, and the shipped recipe's seeds from `../session22-crowd12/`.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+SCEN = ("circle1", "circle2", "cross", "corridor")
+
+
+def shipped(seed: int) -> Path:
+    return HERE.parent / "session22-crowd12" / f"crowd12-comb1_s{seed}" / "eval_sampled_50ep.json"
+
+
+def cells(path: Path) -> list[float]:
+    d = json.loads(path.read_text())
+    return [d[s]["Ar"] for s in SCEN]
+
+
+def main() -> None:
+    print(
+        "| seed | circle1 | circle2 | cross | corridor | b-d | b-e | goal-turn | pairs collided |"
+        " shipped recipe b-d / b-e |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    dbd, dbe, up = [], [], 0
+    for seed in range(3):
+        run = HERE / f"tanh-comb1_s{seed}"
+        if not (run / "eval_sampled_50ep.json").exists():
+            continue
+        a, b = cells(run / "eval_sampled_50ep.json"), cells(shipped(seed))
+        probe = json.loads((run / "probe.json").read_text())[0]["arrive"]
+        pairs = json.loads((run / "encounter.json").read_text())[0]["pair_collided"]
+        bd, be, sbd, sbe = sum(a[:3]) / 3, sum(a) / 4, sum(b[:3]) / 3, sum(b) / 4
+        dbd.append(bd - sbd)
+        dbe.append(be - sbe)
+        up += be > sbe
+        row = " | ".join(f"{x:.3f}" for x in a)
+        print(f"| {seed} | {row} | {bd:.3f} | {be:.3f} | {probe:.3f} | {pairs:.3f} | {sbd:.3f} / {sbe:.3f} |")
+    if not dbe:
+        return
+    n = len(dbe)
+    mbd, mbe = sum(dbd) / n, sum(dbe) / n
+    print(f"\nseeds {n}: paired b-d change {mbd:+.3f}, paired b-e change {mbe:+.3f}, b-e up in {up} of {n}")
+    if n < 3:
+        print("rule: fewer than three seeds, no decision")
+    else:
+        ok = mbe >= 0.05 and up >= 2 and mbd >= -0.02
+        print(f"rule (b-e >= +0.05, up in >= 2 of 3, b-d >= -0.02): {'candidate' if ok else 'not adopted'}")
+    print(
+        "\n| seed | timeout b / c / d / e | collision b / c / d / e | shipped timeout | shipped collision |"
+    )
+    print("|---|---|---|---|---|")
+    for seed in range(n):
+        a = json.loads((HERE / f"tanh-comb1_s{seed}" / "eval_sampled_50ep.json").read_text())
+        b = json.loads(shipped(seed).read_text())
+        cols = [" / ".join(f"{d[s][k]:.3f}" for s in SCEN) for k in ("timeout", "collision") for d in (a, b)]
+        print(f"| {seed} | {cols[0]} | {cols[2]} | {cols[1]} | {cols[3]} |")
+
+
+if __name__ == "__main__":
+    main()
