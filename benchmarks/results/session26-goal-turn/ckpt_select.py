@@ -1,6 +1,7 @@
 """Retrospective: would the encounter pairs in the in-training test have chosen another best.pt?
 
     python benchmarks/results/session26-goal-turn/ckpt_select.py RUN_DIR [RUN_DIR ...]
+    python benchmarks/results/session26-goal-turn/ckpt_select.py --json picks.json RUN_DIR   # session 27
 
 For each tested checkpoint of a run (`tested/epoch_*.pt`): its logged test reach (crowd + circle, 10 episodes
 each, mean action) and its arrive rate on `encounter_probe.yaml` (35 pairs, mean action), combined as the
@@ -12,6 +13,7 @@ from __future__ import annotations
 
 import csv
 import importlib.util
+import json
 import sys
 from pathlib import Path
 
@@ -33,25 +35,40 @@ def pairs_arrive(checkpoint: Path) -> float:
     return float(rec.arrived.mean())
 
 
+def picks(run: Path) -> dict:
+    """`rows` `[epoch, reach, pairs arrive, combined, checkpoint path]` per tested checkpoint, and the
+    `old` (test reach alone) and `new` (combined) picks among them."""
+    with open(run / "log.csv", newline="") as f:
+        reach = {
+            int(r["epoch"]): float(r["ReachRate"])
+            for r in csv.DictReader(f)
+            if r["ReachRate"] not in ("", "nan")
+        }
+    rows = []
+    for ck in sorted((run / "tested").glob("epoch_*.pt")):
+        e = int(ck.stem.split("_")[1])
+        p = pairs_arrive(ck)
+        rows.append((e, reach[e], p, (2 * reach[e] + p) / 3, str(ck)))
+    return {
+        "rows": rows,
+        "old": max(reversed(rows), key=lambda r: r[1]),
+        "new": max(reversed(rows), key=lambda r: r[3]),
+    }
+
+
 def main() -> None:
+    args = sys.argv[1:]
+    out = None
+    if args[:1] == ["--json"]:  # session 27: `--json FILE RUN_DIR` writes that run's picks
+        out, args = Path(args[1]), args[2:]
     print("| run | old pick (epoch, reach, pairs) | new pick (epoch, reach, pairs) |")
     print("|---|---|---|")
-    for run in map(Path, sys.argv[1:]):
-        with open(run / "log.csv", newline="") as f:
-            reach = {
-                int(r["epoch"]): float(r["ReachRate"])
-                for r in csv.DictReader(f)
-                if r["ReachRate"] not in ("", "nan")
-            }
-        rows = []
-        for ck in sorted((run / "tested").glob("epoch_*.pt")):
-            e = int(ck.stem.split("_")[1])
-            p = pairs_arrive(ck)
-            rows.append((e, reach[e], p, (2 * reach[e] + p) / 3))
-        old = max(reversed(rows), key=lambda r: r[1])
-        new = max(reversed(rows), key=lambda r: r[3])
+    for run in map(Path, args):
+        d = picks(run)
         fmt = lambda r: f"{r[0]}, {r[1]:.3f}, {r[2]:.3f}"  # noqa: E731
-        print(f"| {run.name} | {fmt(old)} | {fmt(new)} |", flush=True)
+        print(f"| {run.name} | {fmt(d['old'])} | {fmt(d['new'])} |", flush=True)
+        if out is not None:
+            out.write_text(json.dumps(d, indent=1))
 
 
 if __name__ == "__main__":

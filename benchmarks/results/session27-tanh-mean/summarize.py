@@ -1,9 +1,12 @@
-"""Session 27's tanh-mean trial against the shipped Comb1 recipe's draws of the same seeds (sampled, 50 ep).
+"""Session 27's two rules against the shipped Comb1 recipe's draws of the same seeds (sampled, 50 ep).
 
     python benchmarks/results/session27-tanh-mean/summarize.py
 
-Reads each trial run's `eval_sampled_50ep.json`, `probe.json` (goal-turn probe, mean action) and
-`encounter.json` (encounter probe, sampled) here, and the shipped recipe's seeds from `../session22-crowd12/`.
+Tanh trial: each run's `eval_sampled_50ep.json`, `probe.json` (goal-turn probe, mean action) and
+`encounter.json` (encounter probe, sampled) in `tanh-comb1_sS/`. Rule 2: each retrain's `picks.json`
+(`../session26-goal-turn/ckpt_select.py --json`: every tested checkpoint's test reach, pairs arrive and
+combined score) and, where the pick moved, `eval_newpick_sampled_50ep.json` in `retrain_sS/`. The
+shipped recipe's seeds (the old picks) are `../session22-crowd12/crowd12-comb1_sS/`.
 """
 
 from __future__ import annotations
@@ -65,5 +68,37 @@ def main() -> None:
         print(f"| {seed} | {cols[0]} | {cols[2]} | {cols[1]} | {cols[3]} |")
 
 
+def selection() -> None:
+    """Rule 2: the pick with the encounter pairs as a third test scenario against the shipped rule's."""
+    print(
+        "\n| seed | old pick: epoch, reach, pairs | new pick: epoch, reach, pairs | new pick cells | b-e old / new |"
+    )
+    print("|---|---|---|---|---|")
+    changes = [0.0]  # seed 0: session 26's run kept its pick
+    print("| 0 | 100 (session 26) | unchanged | | 0.768 / 0.768 |")
+    for seed in (1, 2, 3):
+        run = HERE / f"retrain_s{seed}"
+        if not (run / "picks.json").exists():
+            continue
+        d = json.loads((run / "picks.json").read_text())
+        old, new = d["old"], d["new"]
+        fmt = lambda r: f"{r[0]}, {r[1]:.3f}, {r[2]:.3f}"  # noqa: E731
+        b = cells(shipped(seed))
+        if new[0] == old[0]:
+            a, cell = b, ""
+        else:
+            a = cells(run / "eval_newpick_sampled_50ep.json")
+            cell = " / ".join(f"{x:.3f}" for x in a)
+        changes.append(sum(a) / 4 - sum(b) / 4)
+        print(f"| {seed} | {fmt(old)} | {fmt(new)} | {cell} | {sum(b) / 4:.3f} / {sum(a) / 4:.3f} |")
+    mean = sum(changes) / len(changes)
+    ok = mean >= 0.02 and min(changes) >= -0.05
+    print(
+        f"\nseeds 0-{len(changes) - 1}: paired b-e changes {' / '.join(f'{c:+.3f}' for c in changes)}, "
+        f"mean {mean:+.3f}; rule 2 (mean >= +0.02, none below -0.05): {'candidate' if ok else 'not adopted'}"
+    )
+
+
 if __name__ == "__main__":
     main()
+    selection()
