@@ -99,6 +99,33 @@ def selection() -> None:
     )
 
 
+def logmapmax() -> None:
+    """Observation 3: logmapmax under today's Comb1 recipe (decides nothing)."""
+    print(
+        "\n| seed | circle1 | circle2 | cross | corridor | b-d | b-e | pairs collided | robot collisions b / c / d |"
+        " shipped recipe b-d / b-e |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    dbd, dbe = [], []
+    for seed in range(3):
+        run = HERE / f"logmapmax-comb1_s{seed}"
+        if not (run / "eval_sampled_50ep.json").exists():
+            continue
+        d = json.loads((run / "eval_sampled_50ep.json").read_text())
+        a, b = cells(run / "eval_sampled_50ep.json"), cells(shipped(seed))
+        pairs = json.loads((run / "encounter.json").read_text())[0]["pair_collided"]
+        robots = " / ".join(f"{d[s]['collision_robot']:.3f}" for s in SCEN[:3])
+        bd, be, sbd, sbe = sum(a[:3]) / 3, sum(a) / 4, sum(b[:3]) / 3, sum(b) / 4
+        dbd.append(bd - sbd)
+        dbe.append(be - sbe)
+        row = " | ".join(f"{x:.3f}" for x in a)
+        print(f"| {seed} | {row} | {bd:.3f} | {be:.3f} | {pairs:.3f} | {robots} | {sbd:.3f} / {sbe:.3f} |")
+    if dbe:
+        n = len(dbe)
+        print(f"\nseeds {n}: paired b-d change {sum(dbd) / n:+.3f}, paired b-e change {sum(dbe) / n:+.3f}")
+
+
 if __name__ == "__main__":
     main()
     selection()
+    logmapmax()
