@@ -187,10 +187,8 @@ def test_tanh_mean_squash_keeps_the_raw_mean_in_the_box_and_travels_in_the_check
     frames, goal = torch.randn(16, 3, 48, 48) * 50.0, torch.randn(16, 3) * 50.0
     plain = ActorCritic("logmap", (48, 48), 3, (8, 16, 32))
     squashed = ActorCritic("logmap", (48, 48), 3, (8, 16, 32), mean_squash="tanh")
+    torch.nn.init.normal_(plain.actor.head.weight, 0.0, 1.0)  # large outputs
     squashed.load_state_dict(plain.state_dict())  # same weights: tanh adds no parameters
-    for net in (plain, squashed):
-        torch.nn.init.normal_(net.actor.head.weight, 0.0, 1.0)  # large outputs
-    squashed.load_state_dict(plain.state_dict())
     with torch.no_grad():
         raw, bounded = plain.dist(frames, goal).mean, squashed.dist(frames, goal).mean
     assert raw.abs().max() > 1.5  # the unbounded mean leaves the box ...
