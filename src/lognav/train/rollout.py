@@ -33,7 +33,7 @@ def make_model(cfg: dict) -> ActorCritic:
         cfg["channels"],
         cfg["log_std_init"],
         frame_stride=cfg["frame_stride"],
-        mean_squash=cfg.get("mean_squash", "none"),
+        mean_squash=cfg["mean_squash"],
     )
 
 
