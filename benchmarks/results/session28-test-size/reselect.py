@@ -65,7 +65,9 @@ def main() -> None:
         print(f"{args.run.name} epoch {epoch}: reach10 {r10:.3f} reach{args.episodes} {r20:.3f}", flush=True)
     old = max(reversed(rows), key=lambda r: r["reach10"])
     new = max(reversed(rows), key=lambda r: r["reach20"])
-    print(f"{args.run.name}: pick with 10 episodes epoch {old['epoch']}, with {args.episodes} epoch {new['epoch']}")
+    print(
+        f"{args.run.name}: pick with 10 episodes epoch {old['epoch']}, with {args.episodes} epoch {new['epoch']}"
+    )
     args.json.write_text(json.dumps({"rows": rows, "old": old["epoch"], "new": new["epoch"]}, indent=1))
 
 

@@ -38,7 +38,9 @@ def cells(path: Path) -> list[float]:
 def table(title: str, rows: list[tuple[str, list[float], list[float], str]]) -> tuple[list, list]:
     """Print `rows` (label, new cells, shipped cells, extra) with b-d / b-e and their paired changes."""
     print(f"\n### {title}\n")
-    print("| seed | circle1 | circle2 | cross | corridor | b-d | b-e | shipped b-d / b-e | change b-d / b-e |")
+    print(
+        "| seed | circle1 | circle2 | cross | corridor | b-d | b-e | shipped b-d / b-e | change b-d / b-e |"
+    )
     print("|---|---|---|---|---|---|---|---|---|")
     dbd, dbe = [], []
     for label, a, b, extra in rows:
@@ -82,8 +84,10 @@ def main() -> None:
         elif (HERE / f"eval_new20_s{seed}.json").exists():
             rows1.append((str(seed), cells(HERE / f"eval_new20_s{seed}.json"), b, f" (epoch {d['new']})"))
     table("Rule 1: best.pt with 20 test episodes against the shipped rule's (10)", rows1)
-    for name, title in (("avg160", "Rule 2: weight average of epochs 160-250"),
-                        ("avg100", "Observation: weight average of epochs 100-250")):
+    for name, title in (
+        ("avg160", "Rule 2: weight average of epochs 160-250"),
+        ("avg100", "Observation: weight average of epochs 100-250"),
+    ):
         rows = [
             (str(s), cells(HERE / f"eval_{name}_s{s}.json"), cells(shipped(s)), "")
             for s in range(4)
@@ -96,8 +100,14 @@ def main() -> None:
         if not (run / "eval_sampled_50ep.json").exists():
             continue
         pairs = json.loads((run / "encounter.json").read_text())[0]["pair_collided"]
-        rows3.append((str(seed), cells(run / "eval_sampled_50ep.json"), cells(shipped(seed)),
-                      f" (pairs collided {pairs:.3f})"))
+        rows3.append(
+            (
+                str(seed),
+                cells(run / "eval_sampled_50ep.json"),
+                cells(shipped(seed)),
+                f" (pairs collided {pairs:.3f})",
+            )
+        )
     table("Rule 3: logmapmax against the shipped log map, same seeds", rows3)
 
 
