@@ -11,7 +11,6 @@ as the trainer's `>=` does. Prints the old and the new pick per run.
 
 from __future__ import annotations
 
-import csv
 import importlib.util
 import json
 import sys
@@ -25,6 +24,9 @@ ROOT = Path(__file__).resolve().parents[3]
 spec = importlib.util.spec_from_file_location("encounter_probe", ROOT / "benchmarks" / "encounter_probe.py")
 probe = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(probe)
+spec = importlib.util.spec_from_file_location("checkpoint_sweep", ROOT / "benchmarks" / "checkpoint_sweep.py")
+sweep = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(sweep)
 
 
 def pairs_arrive(checkpoint: Path) -> float:
@@ -38,12 +40,7 @@ def pairs_arrive(checkpoint: Path) -> float:
 def picks(run: Path) -> dict:
     """`rows` `[epoch, reach, pairs arrive, combined, checkpoint path]` per tested checkpoint, and the
     `old` (test reach alone) and `new` (combined) picks among them."""
-    with open(run / "log.csv", newline="") as f:
-        reach = {
-            int(r["epoch"]): float(r["ReachRate"])
-            for r in csv.DictReader(f)
-            if r["ReachRate"] not in ("", "nan")
-        }
+    reach = {e: r for e, (r, _) in sweep.read_test_log(run).items()}
     rows = []
     for ck in sorted((run / "tested").glob("epoch_*.pt")):
         e = int(ck.stem.split("_")[1])

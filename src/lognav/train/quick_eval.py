@@ -14,15 +14,27 @@ EVAL_SEED_BASE = 1_000_000
 """Test episodes use seeds EVAL_SEED_BASE + i, disjoint from the training streams."""
 
 
-def reach_rate(model, scenarios: list[str], episodes: int, deterministic: bool = True) -> float:
-    """Fraction of robot-episodes that arrive without collision, over `episodes` per scenario.
+def arrival_counts(
+    model, scenarios: list[str], episodes: int, deterministic: bool = True
+) -> dict[str, list[tuple[int, int]]]:
+    """`{scenario: [(robots arrived without collision, robots)] per episode}` of the in-training test.
 
     `deterministic=False` samples the actions, seeded per episode (`LearnedController`), as Table II does.
     """
     ctrl = LearnedController(Policy(model), "training-test", deterministic=deterministic)
-    arrived = total = 0
+    counts = {}
     for name in scenarios:
         res = evaluate(ctrl, name, episodes, EVAL_SEED_BASE, progress=False, keep_first_trails=False)
-        arrived += sum(int((r.arrived & ~r.collided).sum()) for r in res.records)
-        total += sum(r.arrived.size for r in res.records)
-    return arrived / max(total, 1)
+        counts[name] = [(int((r.arrived & ~r.collided).sum()), int(r.arrived.size)) for r in res.records]
+    return counts
+
+
+def reach_rate(model, scenarios: list[str], episodes: int, deterministic: bool = True) -> float:
+    """Fraction of robot-episodes that arrive without collision, over `episodes` per scenario
+    (`arrival_counts` pooled over scenarios and episodes)."""
+    rows = [
+        c
+        for per_episode in arrival_counts(model, scenarios, episodes, deterministic).values()
+        for c in per_episode
+    ]
+    return sum(ok for ok, _ in rows) / max(sum(n for _, n in rows), 1)
