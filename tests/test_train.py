@@ -13,7 +13,7 @@ from lognav.policy import ActorCritic, from_command, load_policy, to_command
 from lognav.sim import V_MAX, W_MAX
 from lognav.train import ConfigError, Trainer, TrainingError, load_config
 from lognav.train.config import TrainConfig, validate_config
-from lognav.train.gae import compute_gae
+from lognav.train.gae import compute_gae, explained_variance
 from lognav.train.ppo import bound_loss, ppo_losses, ppo_update
 
 
@@ -42,6 +42,15 @@ def test_gae_matches_hand_computation_with_dones():
     want = [sum((g * lam) ** (k - t) * d[k] for k in range(t, 5)) for t in range(5)]
     np.testing.assert_allclose(adv[:, 1], want, rtol=1e-6)
     np.testing.assert_allclose(ret, adv + val * valid, rtol=1e-6, atol=1e-6)
+
+
+def test_explained_variance_is_one_for_a_perfect_critic_zero_for_the_mean_and_nan_without_spread():
+    ret = np.array([1.0, 2.0, 3.0, 6.0])
+    assert explained_variance(ret, ret) == 1.0
+    assert explained_variance(ret, np.full(4, ret.mean())) == pytest.approx(0.0)
+    # errors (0.5, -0.5, 0.5, -0.5): variance 0.25 against the returns' 3.5
+    assert explained_variance(ret, ret - np.array([0.5, -0.5, 0.5, -0.5])) == pytest.approx(1 - 0.25 / 3.5)
+    assert math.isnan(explained_variance(np.ones(3), np.zeros(3)))
 
 
 def test_first_minibatch_ratio_is_one_and_clipped_loss_matches_hand():
@@ -154,6 +163,7 @@ def test_two_epoch_run_writes_all_files(tmp_path, method):
     rows = list(csv.DictReader(open(tmp_path / "log.csv")))
     assert [int(r["epoch"]) for r in rows] == [1, 2] and row["samples"] >= 128
     assert 0.0 <= float(rows[-1]["ReachRate"]) <= 1.0
+    assert all(math.isfinite(float(r["explained_var"])) and float(r["explained_var"]) <= 1.0 for r in rows)
     pol = load_policy(tmp_path / "best.pt")
     assert pol.method == method and pol.n_frames == 3
 

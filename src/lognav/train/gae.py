@@ -32,3 +32,13 @@ def compute_gae(rew, val, valid, term, trunc, boot, last_val, gamma: float, lam:
         adv[t] = gae
         next_val = np.where(valid[t], val[t], next_val)
     return adv.astype(np.float32), np.where(valid, adv + val, 0.0).astype(np.float32)
+
+
+def explained_variance(returns, values) -> float:
+    """`1 - Var(returns - values) / Var(returns)` over a batch `(B,)`: how much of the return targets the
+    critic predicted when the samples were collected (1: all, 0: no better than their mean, < 0: worse).
+    NaN when the returns do not vary. Accepts arrays or tensors."""
+    r = np.asarray(returns, dtype=np.float64)
+    v = np.asarray(values, dtype=np.float64)
+    var = r.var()
+    return float(1.0 - (r - v).var() / var) if var > 0 else float("nan")

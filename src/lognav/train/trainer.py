@@ -33,6 +33,7 @@ from lognav.policy.networks import MAP_METHODS
 from lognav.sensing import from_codes
 from lognav.train.backends import make_backend
 from lognav.train.config import TrainConfig, save_config, validate_config
+from lognav.train.gae import explained_variance
 from lognav.train.ppo import NonFiniteLossError, ppo_update
 from lognav.train.quick_eval import reach_rate
 from lognav.train.rollout import make_model
@@ -51,6 +52,7 @@ LOG_FIELDS = [
     "entropy",
     "kl",
     "clipfrac",
+    "explained_var",
     "bc_loss",
     "bound",
     "log_std_v",
@@ -355,6 +357,7 @@ class Trainer:
                 n = int(batch["act"].shape[0])
                 self.samples += n
                 rets = np.concatenate([p["returns"] for p in parts])
+                explained = explained_variance(batch["ret"].cpu(), (batch["ret"] - batch["adv"]).cpu())
                 outc = {k: sum(p["outcomes"][k] for p in parts) for k in ("arrived", "collided", "timeout")}
                 ended = sum(outc.values())
                 t_eval = 0.0
@@ -377,6 +380,7 @@ class Trainer:
                     "ReachRate": reach,
                     "episodes": ended,
                     **stats,
+                    "explained_var": explained,
                     "log_std_v": self.model.log_std[0].item(),
                     "log_std_w": self.model.log_std[1].item(),
                     "samples_per_s": n / (t_collect + t_update),
