@@ -25,6 +25,7 @@ import numpy as np
 import torch
 
 from lognav.policy.checkpoint import read_checkpoint
+from lognav.policy.networks import MAP_METHODS
 from lognav.sensing import from_codes
 from lognav.train.config import TrainConfig
 from lognav.train.gae import explained_variance
@@ -33,9 +34,10 @@ from lognav.train.rollout import RolloutWorker, make_model
 
 
 def collect(worker, model) -> dict:
+    """2,000 robot-steps as the trainer's batch: map frames come back as uint8 codes (`Trainer._batch`)."""
     p = worker.collect({k: v.clone() for k, v in model.state_dict().items()}, 2000)
     b = {k: torch.as_tensor(p[k]) for k in ("goal", "act", "logp", "adv", "ret")}
-    b["frames"] = torch.as_tensor(from_codes(p["frames"]))
+    b["frames"] = torch.as_tensor(from_codes(p["frames"]) if model.method in MAP_METHODS else p["frames"])
     return b
 
 

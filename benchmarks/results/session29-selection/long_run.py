@@ -2,9 +2,10 @@
 
     python benchmarks/results/session29-selection/long_run.py [RUN_DIR]
 
-Reads the run's `log.csv` (in-training test reach and wall time of every tested epoch), its best.pt's epoch
-and `sweep_circle2/sweep.csv` (`benchmarks/checkpoint_sweep.py RUN --scenario circle2 --episodes 20
---sampled`), all copied here by default (`long-run/`). Prints a table by epoch and the summary lines.
+Reads the run's `log.csv` (in-training test reach and wall time of every tested epoch; best.pt's epoch is
+the trainer's pick from it: the highest reach, ties to the later epoch) and `sweep_circle2/sweep.csv`
+(`benchmarks/checkpoint_sweep.py RUN --scenario circle2 --episodes 20 --sampled`), all copied here by
+default (`long-run/`). Prints a table by epoch and the summary lines.
 """
 
 from __future__ import annotations
@@ -20,7 +21,10 @@ def main() -> None:
     run = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "long-run"
     log = {int(r["epoch"]): r for r in csv.DictReader(open(run / "log.csv"))}
     sweep = {int(r["epoch"]): r for r in csv.DictReader(open(run / "sweep_circle2" / "sweep.csv"))}
-    best = int((run / "best_epoch.txt").read_text())
+    tested = [e for e in sorted(log) if log[e]["ReachRate"] not in ("", "nan")]
+    best = max(
+        reversed(tested), key=lambda e: float(log[e]["ReachRate"])
+    )  # the trainer's rule: ties to the later
     print(
         "| epoch | wall (min) | test reach (10 + 10 episodes, mean action) | circle2 Ar (20 sampled episodes) |"
     )
