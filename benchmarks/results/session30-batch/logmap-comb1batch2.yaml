@@ -1,0 +1,38 @@
+# Session 30 trial: configs/logmap-comb1.yaml with twice the batch at the same Adam step count (rules.md).
+# logmap on Comb1 (crowd_walls12 + circle: the crowd of 12 robots with 3 random wall pieces, sessions 6 and 23).
+# Every method uses the same training choices (the paper's fairness rule); Table I values are the
+# defaults of lognav.train.config.TrainConfig, listed here so the file describes the whole run.
+name: logmap-comb1batch2
+method: logmap
+scenarios:
+  - {scenario: crowd_walls12, worlds: 4}   # session 30 trial: twice the worlds of each kind (the mix unchanged)
+  - {scenario: circle, worlds: 4}
+respawn: true
+pretrain: {samples: 40000, epochs: 12, critic_epochs: 10}   # ORCA imitation warm start, then 10 critic-only epochs
+seed: 0
+epochs: 250   # session 7: 150 -> 250 (benchmarks/results/session7-trials/)
+steps_per_epoch: 4000   # session 30 trial: twice the batch (each robot still ~42 steps per epoch)
+lr_policy: 0.0003
+lr_value: 0.001
+lr_step_epoch: 60   # session 11: policy learning rate x0.25 from epoch 60 (the critic's unchanged)
+lr_step_factor: 0.25
+gamma: 0.99
+lam: 0.95
+clip: 0.2
+update_epochs: 4
+minibatch_size: 1000   # session 30 trial: the same 16 Adam steps per epoch, each on twice the samples
+ent_coef: 0.0
+max_grad_norm: 0.5
+norm_adv: true
+target_kl: 0.03
+reward_scale: 0.01
+log_std_init: -0.5
+channels: [8, 16, 32]
+n_frames: 3
+workers: 2
+backend: local
+threads: 2
+bf16: true
+eval_every: 20
+eval_episodes: 10
+eval_scenarios: [crowd, circle]   # best.pt is chosen on the plain crowd and the circle
