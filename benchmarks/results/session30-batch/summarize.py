@@ -1,0 +1,133 @@
+"""Session 30's tables: trial 1 (batch2, Comb1) and trial 2 (Comb2's learning-rate step at epoch 120).
+
+    python benchmarks/results/session30-batch/summarize.py
+
+Each `batch2_sS/` holds the run's config, log.csv and `eval_sampled_50ep.json` (Table II's protocol: 50
+episodes, sampled actions, on circle1 / circle2 / cross / corridor). The pairs are
+`../session22-crowd12/crowd12-comb1_sS/`. Besides Ar it prints, per run, the sd of the differences between
+consecutive logged test reaches (epochs 100-250, the in-training test every 20 epochs), the wall time at
+which best.pt was written (the trainer's rule: highest test reach, ties to the later epoch) and the run's
+total wall time, from log.csv.
+
+Trial 2: `comb2_sS/` (configs/logmap-comb2.yaml) and `step120_sS/` (the same run copied at epoch 60 with
+`lr_step_epoch: 120`), both trained on this session's CPU, each with `eval_sampled_50ep.json` on env_a_crowd
+and env_a_narrow; Env. a pools the two (arrived robots over robot-episodes).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+SHIPPED = HERE.parent / "session22-crowd12"
+SCEN = ("circle1", "circle2", "cross", "corridor")
+
+
+def log_stats(log: Path) -> tuple[float, int, float, float]:
+    """(sd of consecutive test-reach differences from epoch 100, best epoch, its wall time, last wall time) s."""
+    rows = list(csv.DictReader(log.open()))
+    tested = [
+        (int(r["epoch"]), float(r["ReachRate"]), float(r["wall_time"]))
+        for r in rows
+        if r["ReachRate"] != "nan"
+    ]
+    late = [t for t in tested if t[0] >= 100]
+    diffs = [b[1] - a[1] for a, b in zip(late, late[1:], strict=False)]
+    mean = sum(diffs) / len(diffs)
+    sd = math.sqrt(sum((d - mean) ** 2 for d in diffs) / (len(diffs) - 1))
+    best = max(tested, key=lambda t: (t[1], t[0]))
+    return sd, best[0], best[2], float(rows[-1]["wall_time"])
+
+
+def scores(d: dict) -> tuple[list[float], float, float]:
+    ar = [d[s]["Ar"] for s in SCEN]
+    return ar, sum(ar[:3]) / 3, sum(ar) / 4
+
+
+def env_a(d: dict) -> tuple[float, float, float]:
+    """(pooled Env. a Ar, crowd Ar, narrow Ar) from one evaluation JSON."""
+    arrived = sum(d[s]["n_arrived"] for s in ("env_a_crowd", "env_a_narrow"))
+    total = sum(d[s]["n_robot_episodes"] for s in ("env_a_crowd", "env_a_narrow"))
+    return arrived / total, d["env_a_crowd"]["Ar"], d["env_a_narrow"]["Ar"]
+
+
+def trial2() -> None:
+    print(
+        "\n### Trial 2: Comb2, learning-rate step at epoch 60 (shipped) or 120, pairs sharing epochs 0-60\n"
+    )
+    cols = ["seed", "step", "Env. a", "crowd", "narrow", "narrow static / robot coll.", "narrow timeouts"]
+    print("| " + " | ".join([*cols, "best epoch", "paired"]) + " |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    gains = []
+    for seed in range(6):
+        runs = {60: HERE / f"comb2_s{seed}", 120: HERE / f"step120_s{seed}"}
+        if not all((r / "eval_sampled_50ep.json").exists() for r in runs.values()):
+            continue
+        evals = {step: json.loads((r / "eval_sampled_50ep.json").read_text()) for step, r in runs.items()}
+        gains.append(env_a(evals[120])[0] - env_a(evals[60])[0])
+        for step, d in evals.items():
+            a, crowd, narrow = env_a(d)
+            n = d["env_a_narrow"]
+            paired = f"{gains[-1]:+.3f}" if step == 120 else "-"
+            print(
+                f"| {seed} | {step} | {a:.3f} | {crowd:.3f} | {narrow:.3f} | {n['collision_static']:.3f} / "
+                f"{n['collision_robot']:.3f} | {n['timeout']:.3f} | {log_stats(runs[step] / 'log.csv')[1]} | {paired} |"
+            )
+    if gains:
+        print(f"\nmean paired Env. a change over {len(gains)} seed(s): {sum(gains) / len(gains):+.3f}")
+
+
+def main() -> None:
+    cols = [
+        "run",
+        *SCEN,
+        "b-d",
+        "b-e",
+        "paired b-d",
+        "paired b-e",
+        "robot coll. b / c / d / e",
+        "corridor timeouts",
+    ]
+    cols += ["test-reach step sd", "best epoch", "best at (min)", "wall (min)"]
+    print("| " + " | ".join(cols) + " |")
+    print("|" + "---|" * len(cols))
+    gains_bd, gains_be = [], []
+    for seed in range(6):
+        run = HERE / f"batch2_s{seed}"
+        if not (run / "eval_sampled_50ep.json").exists():
+            continue
+        for label, folder in (
+            (f"shipped recipe s{seed}", SHIPPED / f"crowd12-comb1_s{seed}"),
+            (f"batch2 s{seed}", run),
+        ):
+            d = json.loads((folder / "eval_sampled_50ep.json").read_text())
+            ar, bd, be = scores(d)
+            paired = " - | - |"
+            if folder == run:
+                _, bd0, be0 = scores(
+                    json.loads((SHIPPED / f"crowd12-comb1_s{seed}" / "eval_sampled_50ep.json").read_text())
+                )
+                gains_bd.append(bd - bd0)
+                gains_be.append(be - be0)
+                paired = f" {bd - bd0:+.3f} | {be - be0:+.3f} |"
+            sd, best, best_t, wall = log_stats(folder / "log.csv")
+            robot = " / ".join(f"{d[s]['collision_robot']:.3f}" for s in SCEN)
+            print(
+                f"| {label} | "
+                + " | ".join(f"{a:.3f}" for a in ar)
+                + f" | {bd:.3f} | {be:.3f} |{paired} {robot} | "
+                f"{d['corridor']['timeout']:.3f} | {sd:.3f} | {best} | {best_t / 60:.1f} | {wall / 60:.1f} |"
+            )
+    if gains_be:
+        n = len(gains_be)
+        print(
+            f"\nmean paired change over {n} seed(s): b-d {sum(gains_bd) / n:+.3f}, b-e {sum(gains_be) / n:+.3f}"
+        )
+    trial2()
+
+
+if __name__ == "__main__":
+    main()
