@@ -3,11 +3,11 @@
     python benchmarks/results/session30-batch/summarize.py
 
 Each `batch2_sS/` holds the run's config, log.csv and `eval_sampled_50ep.json` (Table II's protocol: 50
-episodes, sampled actions, on circle1 / circle2 / cross / corridor). The pairs are
-`../session22-crowd12/crowd12-comb1_sS/`. Besides Ar it prints, per run, the sd of the differences between
-consecutive logged test reaches (epochs 100-250, the in-training test every 20 epochs), the wall time at
-which best.pt was written (the trainer's rule: highest test reach, ties to the later epoch) and the run's
-total wall time, from log.csv.
+episodes, sampled actions, on circle1 / circle2 / cross / corridor). The comparison runs are
+`../session22-crowd12/crowd12-comb1_sS/` (Intel draws; this session ran on an AMD EPYC, so not pairs).
+Besides Ar it prints, per run, the sd of the differences between consecutive logged test reaches (epochs
+100-250, the in-training test every 20 epochs), the wall time at which best.pt was written (the trainer's
+rule: highest test reach, ties to the later epoch) and the run's total wall time, from log.csv.
 
 Trial 2: `comb2_sS/` (configs/logmap-comb2.yaml) and `step120_sS/` (the same run copied at epoch 60 with
 `lr_step_epoch: 120`), both trained on this session's CPU, each with `eval_sampled_50ep.json` on env_a_crowd
@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import csv
 import json
-import math
+import statistics
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -27,17 +27,16 @@ SCEN = ("circle1", "circle2", "cross", "corridor")
 
 
 def log_stats(log: Path) -> tuple[float, int, float, float]:
-    """(sd of consecutive test-reach differences from epoch 100, best epoch, its wall time, last wall time) s."""
+    """From a run's log.csv: the sd of the changes between consecutive test reaches from epoch 100, best.pt's
+    epoch (highest reach, ties to the later epoch), the wall time (s) when it was written, the run's wall time (s)."""
     rows = list(csv.DictReader(log.open()))
     tested = [
         (int(r["epoch"]), float(r["ReachRate"]), float(r["wall_time"]))
         for r in rows
         if r["ReachRate"] != "nan"
     ]
-    late = [t for t in tested if t[0] >= 100]
-    diffs = [b[1] - a[1] for a, b in zip(late, late[1:], strict=False)]
-    mean = sum(diffs) / len(diffs)
-    sd = math.sqrt(sum((d - mean) ** 2 for d in diffs) / (len(diffs) - 1))
+    late = [reach for epoch, reach, _ in tested if epoch >= 100]
+    sd = statistics.stdev(b - a for a, b in zip(late, late[1:], strict=False))
     best = max(tested, key=lambda t: (t[1], t[0]))
     return sd, best[0], best[2], float(rows[-1]["wall_time"])
 
@@ -86,8 +85,8 @@ def main() -> None:
         *SCEN,
         "b-d",
         "b-e",
-        "paired b-d",
-        "paired b-e",
+        "b-d difference",
+        "b-e difference",
         "robot coll. b / c / d / e",
         "corridor timeouts",
     ]
@@ -96,35 +95,31 @@ def main() -> None:
     print("|" + "---|" * len(cols))
     gains_bd, gains_be = [], []
     for seed in range(6):
-        run = HERE / f"batch2_s{seed}"
+        run, base = HERE / f"batch2_s{seed}", SHIPPED / f"crowd12-comb1_s{seed}"
         if not (run / "eval_sampled_50ep.json").exists():
             continue
-        for label, folder in (
-            (f"shipped recipe s{seed}", SHIPPED / f"crowd12-comb1_s{seed}"),
-            (f"batch2 s{seed}", run),
-        ):
+        _, bd0, be0 = scores(json.loads((base / "eval_sampled_50ep.json").read_text()))
+        for label, folder in ((f"shipped recipe s{seed} (Intel)", base), (f"batch2 s{seed}", run)):
             d = json.loads((folder / "eval_sampled_50ep.json").read_text())
             ar, bd, be = scores(d)
-            paired = " - | - |"
+            diff = " - | - |"
             if folder == run:
-                _, bd0, be0 = scores(
-                    json.loads((SHIPPED / f"crowd12-comb1_s{seed}" / "eval_sampled_50ep.json").read_text())
-                )
                 gains_bd.append(bd - bd0)
                 gains_be.append(be - be0)
-                paired = f" {bd - bd0:+.3f} | {be - be0:+.3f} |"
+                diff = f" {bd - bd0:+.3f} | {be - be0:+.3f} |"
             sd, best, best_t, wall = log_stats(folder / "log.csv")
             robot = " / ".join(f"{d[s]['collision_robot']:.3f}" for s in SCEN)
             print(
                 f"| {label} | "
                 + " | ".join(f"{a:.3f}" for a in ar)
-                + f" | {bd:.3f} | {be:.3f} |{paired} {robot} | "
+                + f" | {bd:.3f} | {be:.3f} |{diff} {robot} | "
                 f"{d['corridor']['timeout']:.3f} | {sd:.3f} | {best} | {best_t / 60:.1f} | {wall / 60:.1f} |"
             )
     if gains_be:
         n = len(gains_be)
         print(
-            f"\nmean paired change over {n} seed(s): b-d {sum(gains_bd) / n:+.3f}, b-e {sum(gains_be) / n:+.3f}"
+            f"\nmean difference against the Intel draws over {n} seed(s): "
+            f"b-d {sum(gains_bd) / n:+.3f}, b-e {sum(gains_be) / n:+.3f}"
         )
     trial2()
 
