@@ -401,6 +401,85 @@ def test_max_warp_shows_a_near_obstacle_the_nearest_warp_drops(s, d):
     assert other.sum() > 800 and np.all(img.ravel()[other] == 0.0)
 
 
+# ---------------------------------------------------------------- logmaplinear (session 31 trial)
+
+
+@settings(derandomize=True, max_examples=25, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_linear_warp_equals_warppolar_with_bilinear_flags(seed):
+    """The table path equals ``cv2.warpPolar`` with INTER_LINEAR (float32 rounding); values stay in [0, 1];
+    the rear half and the corners are 0.5; a pixel whose cells are all one value shows that value."""
+    rng = np.random.default_rng(seed)
+    rings = rng.choice(np.array([0.0, 0.5, 1.0], np.float32), size=(3, 48, 48))
+    got = logmap_mod.rings_to_log_map_linear(rings)
+    ref = logmap_mod.log_map_linear_warppolar(rings)
+    np.testing.assert_allclose(got, ref, atol=2e-6)
+    assert got.dtype == np.float32 and got.min() >= 0.0 and got.max() <= 1.0
+    beta, rho = pixel_geometry()
+    fixed = (np.abs(beta) > np.pi / 2 + 0.1) | (rho > 24.5)
+    assert np.all(got[:, fixed] == 0.5)
+    for v in (0.0, 1.0):
+        flat = logmap_mod.rings_to_log_map_linear(np.full((1, 48, 48), v, np.float32))[0]
+        idx, w = logmap_mod._linear_table()
+        inside = (w.sum(axis=1) == 1.0).reshape(48, 48)
+        np.testing.assert_allclose(flat[inside], v, atol=1e-6)
+    scans = random_scans(seed % 1000)
+    np.testing.assert_allclose(
+        logmap_mod.log_map_linear(scans),
+        logmap_mod.log_map_linear_warppolar(logmap_mod.ring_image(scans)),
+        atol=2e-6,
+    )
+
+
+@settings(derandomize=True, max_examples=25, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_linear_warp_is_monotone_and_agrees_with_the_nearest_warp_on_uniform_patches(seed):
+    """Weights are non-negative, so raising any cell (free -> unknown -> obstacle) never lowers a pixel;
+    where the nearest-sample warp and every cell the bilinear warp blends agree, the maps agree."""
+    rng = np.random.default_rng(seed)
+    lo = rng.choice(np.array([0.0, 0.5, 1.0], np.float32), size=(2, 48, 48))
+    hi = np.maximum(lo, rng.choice(np.array([0.0, 0.5, 1.0], np.float32), size=lo.shape))
+    a, b = logmap_mod.rings_to_log_map_linear(lo), logmap_mod.rings_to_log_map_linear(hi)
+    assert np.all(b >= a - 1e-6)
+    idx, w = logmap_mod._linear_table()
+    flat = np.concatenate([lo.reshape(2, -1), np.full((2, 1), 0.5, np.float32)], axis=1)
+    vals = flat[:, idx]  # (2, pixels, 4)
+    uniform = np.all((vals == vals[:, :, :1]) | (w == 0), axis=2) & (w.sum(axis=1) == 1.0)
+    nearest = rings_to_log_map(lo).reshape(2, -1)
+    np.testing.assert_allclose(a.reshape(2, -1)[uniform], nearest[uniform], atol=1e-6)
+
+
+def test_linear_warp_draws_about_twice_the_cells():
+    """The bilinear warp weighs 1,652 of the 2,304 cells (the nearest one shows 834): every sector of the
+    outer rings (36-47); an obstacle cell that the nearest warp shows on no pixel changes the bilinear map."""
+    idx, w = logmap_mod._linear_table()
+    assert idx.shape == (48 * 48, 4) and np.all(w >= 0) and w.sum(axis=1).max() <= 1.0 + 1e-6
+    cells = np.unique(idx[w > 0])
+    cells = cells[cells < 48 * 48]
+    assert len(cells) >= 1600 and len(np.unique(logmap_mod._table(180)[2])) <= 840
+    shown = np.zeros((48, 48), bool)
+    shown[cells // 48, cells % 48] = True
+    assert shown[:, 36:].all()
+    sector, ring = pixel_sector_ring()
+    blind = 0
+    for k in range(24, 48):  # sector 10's obstacle cell at ring k, against the same rings with it unknown
+        scan = np.full((1, 960), 6.0, np.float32)
+        scan[0, 200:220] = 0.5 * (ring_bounds(48)[k] + ring_bounds(48)[k + 1])
+        rings = logmap_mod.ring_image(scan)
+        assert rings[0, 10, k] == 1.0
+        gone = rings.copy()
+        gone[0, 10, k] = 0.5
+        if shown[10, k] and not np.any((sector == 10) & (ring == k)):
+            blind += 1  # the nearest warp cannot tell the two apart; the bilinear one can
+            np.testing.assert_array_equal(rings_to_log_map(rings), rings_to_log_map(gone))
+            lin, lin_gone = (
+                logmap_mod.rings_to_log_map_linear(rings),
+                logmap_mod.rings_to_log_map_linear(gone),
+            )
+            assert np.any(lin > lin_gone), k
+    assert blind >= 8
+
+
 # ---------------------------------------------------------------- codes
 
 
@@ -504,7 +583,16 @@ def test_goal_features_invert(pose, goal):
 
 
 def test_registry_shapes_dtypes_and_spaces():
-    assert set(ENCODERS) == {"logmap", "logpolar", "logmap360", "logmapmax", "gridmap", "sensor", "angular"}
+    assert set(ENCODERS) == {
+        "logmap",
+        "logpolar",
+        "logmap360",
+        "logmapmax",
+        "logmaplinear",
+        "gridmap",
+        "sensor",
+        "angular",
+    }
     scans = random_scans(4)
     for name, enc in ENCODERS.items():
         assert enc.name == name

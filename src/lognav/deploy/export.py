@@ -25,7 +25,7 @@ import numpy as np
 
 from lognav.deploy.errors import DeployError
 from lognav.deploy.onnx_policy import FORMAT, OnnxPolicy
-from lognav.policy.networks import MAP_METHODS
+from lognav.sensing import ENCODERS
 
 OPSET = 17
 TOLERANCE = 1e-5
@@ -215,10 +215,10 @@ def export_onnx(policy, out: str | Path, *, verify: bool = True, seed: int = 0) 
 
 
 def random_observations(model, batch: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
-    """Observations spanning what the encoders produce: map values {0, 0.5, 1} for the map methods,
-    [0, 1] for the range methods; goals within 8 m in any direction."""
+    """Observations spanning what the encoders produce: map values {0, 0.5, 1} for the coded maps,
+    [0, 1] for the range methods and `logmaplinear`; goals within 8 m in any direction."""
     shape = (batch, model.n_frames, *model.frame_shape)
-    if model.method in MAP_METHODS:
+    if ENCODERS[model.method].encode_codes is not None:
         frames = rng.choice(np.array([0.0, 0.5, 1.0], np.float32), size=shape)
     else:
         frames = rng.random(shape, dtype=np.float32)

@@ -21,7 +21,7 @@ import torch
 from torch import nn
 
 MEAN_SQUASHES = ("none", "tanh")
-MAP_METHODS = ("logmap", "logpolar", "logmap360", "logmapmax", "gridmap")
+MAP_METHODS = ("logmap", "logpolar", "logmap360", "logmapmax", "logmaplinear", "gridmap")
 RANGE_METHODS = ("sensor", "angular")
 METHODS = MAP_METHODS + RANGE_METHODS
 GOAL_SCALE = torch.tensor([1 / 5.0, 1 / 5.0, 1 / 3.14159265])

@@ -15,6 +15,7 @@ from .logmap import (
     log_map_360,
     log_map_360_codes,
     log_map_codes,
+    log_map_linear,
     log_map_max,
     log_map_max_codes,
     ring_image,
@@ -34,7 +35,7 @@ class Encoder:
     name: registry key; frame_shape: shape of one robot's frame; encode: ``(N, 960)`` scans in metres
     -> ``(N, *frame_shape)`` float32 in [0, 1]; encode_codes: for the map encoders, the same frames as
     uint8 codes (0 free, 1 obstacle, 2 unknown) for compact buffers (`from_codes` turns them back),
-    None for range encoders; description: one line for help texts.
+    None for range encoders and for maps with other values (`logmaplinear`); description: one line for help texts.
     """
 
     name: str
@@ -82,6 +83,12 @@ ENCODERS: dict[str, Encoder] = {
         log_map_max_codes,
         "trial (ours): the log map with each pixel the max over every cell it overlaps",
     ),
+    "logmaplinear": _map_encoder(
+        "logmaplinear",
+        log_map_linear,
+        None,
+        "trial: the log map warped with bilinear interpolation (grey levels, no codes)",
+    ),
     "gridmap": _map_encoder(
         "gridmap", grid_map, grid_map_codes, "6 m egocentric grid map (map-based baseline, Chen et al.)"
     ),
@@ -95,9 +102,9 @@ ENCODERS: dict[str, Encoder] = {
         description="48 down-sampled ranges, normalised",
     ),
 }
-"""Observation methods by name: ``logmap``, ``logpolar``, ``logmap360`` and ``logmapmax`` (our ablation and
-trials), ``gridmap``,
-``sensor``, ``angular``."""
+"""Observation methods by name: ``logmap``, ``logpolar``, ``logmap360``, ``logmapmax`` and ``logmaplinear``
+(our ablation and trials), ``gridmap``, ``sensor``, ``angular``. Map encoders without ``encode_codes``
+(``logmaplinear``) are stored as float frames."""
 
 
 def get_encoder(method: str) -> Encoder:

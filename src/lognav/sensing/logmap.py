@@ -335,6 +335,71 @@ def log_map_max_codes(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.nda
     return _CODE_OF_RANK[_max_over_cells(ranks, _RANK_OF_CODE[CODE_UNKNOWN])]
 
 
+WARP_FLAGS_LINEAR = cv2.INTER_LINEAR | cv2.WARP_POLAR_LINEAR | cv2.WARP_INVERSE_MAP | cv2.WARP_FILL_OUTLIERS
+"""The `logmaplinear` trial's flags: `WARP_FLAGS` with OpenCV's bilinear interpolation (the flag OpenCV's
+own ``warpPolar`` example passes)."""
+
+
+def log_map_linear_warppolar(rings: np.ndarray) -> np.ndarray:
+    """Reference path of `log_map_linear`: `polar_image` then ``cv2.warpPolar(src - 0.5, ...,
+    WARP_FLAGS_LINEAR) + 0.5`` per robot. rings ``(N, 48, 48)`` -> ``(N, 48, 48)`` float32."""
+    src = polar_image(rings) - np.float32(UNKNOWN)
+    out = np.empty((src.shape[0], MAP_SIZE, MAP_SIZE), dtype=np.float32)
+    for n in range(src.shape[0]):
+        out[n] = cv2.warpPolar(src[n], (MAP_SIZE, MAP_SIZE), CENTER, MAX_RADIUS, WARP_FLAGS_LINEAR)
+    return out + np.float32(UNKNOWN)
+
+
+@lru_cache(maxsize=1)
+def _linear_table() -> tuple[np.ndarray, np.ndarray]:
+    """The bilinear warp as a sparse linear map: per pixel (row-major) the flat ring-image indices
+    ``(2304, K)`` int64 (sentinel 2304 pads) and their weights ``(2304, K)`` float32, such that
+    ``map = 0.5 + sum_k w[p, k] (ring[idx[p, k]] - 0.5)``. Derived by warping one source image per cell
+    (its 5 rows at that ring set to 1, all else 0) with exactly `log_map_linear_warppolar`'s call: the warp
+    is linear in the shifted source (the rear rows and the border are 0 after the -0.5 shift)."""
+    rs = row_sectors(180)
+    weights = np.empty((N_SECTORS * N_RINGS, MAP_SIZE * MAP_SIZE), dtype=np.float32)
+    src = np.zeros((POLAR_ROWS, N_RINGS), dtype=np.float32)
+    for s in range(N_SECTORS):
+        rows = rs == s
+        for k in range(N_RINGS):
+            src[rows, k] = 1.0
+            weights[s * N_RINGS + k] = cv2.warpPolar(
+                src, (MAP_SIZE, MAP_SIZE), CENTER, MAX_RADIUS, WARP_FLAGS_LINEAR
+            ).reshape(-1)
+            src[rows, k] = 0.0
+    per_pixel = weights.T  # (pixels, cells)
+    width = int((per_pixel != 0).sum(axis=1).max())
+    order = np.argsort(-np.abs(per_pixel), axis=1, kind="stable")[:, :width]
+    w = np.take_along_axis(per_pixel, order, axis=1)
+    idx = np.where(w != 0, order, N_SECTORS * N_RINGS)
+    for a in (idx, w):
+        a.setflags(write=False)
+    return idx, w
+
+
+def rings_to_log_map_linear(rings: np.ndarray) -> np.ndarray:
+    """Warp ring images ``(N, 48, 48)`` with the bilinear table -> ``(N, 48, 48)`` float32; equals
+    `log_map_linear_warppolar` to float32 rounding (the sum's order differs)."""
+    rings = np.asarray(rings, dtype=np.float32)
+    idx, w = _linear_table()
+    flat = _flat_with_sentinel(rings - np.float32(UNKNOWN), np.float32(0.0))
+    out = np.einsum("npk,pk->np", flat[:, idx], w) + np.float32(UNKNOWN)
+    return np.clip(out, 0.0, 1.0, out=out).astype(np.float32, copy=False).reshape(-1, MAP_SIZE, MAP_SIZE)
+
+
+def log_map_linear(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
+    """The `logmaplinear` trial (session 31): `log_map`'s warp with bilinear interpolation
+    (`WARP_FLAGS_LINEAR`). ``(N, 960)`` metres -> ``(N, 48, 48)`` float32 in [0, 1].
+
+    Each pixel blends the two rings around its radius (half a pixel per ring) and the two source rows
+    around its angle, so an obstacle ring that the nearest-sample warp skips (every other ring along a
+    ray) still shows as a grey pixel (0.75 against unknown, 0.5 against free). No uint8 codes: the
+    values are not the three map values.
+    """
+    return rings_to_log_map_linear(ring_image(scans, max_range))
+
+
 def ring_image(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
     """The log map before the warp (the `logpolar` ablation input): ``(N, 960)`` metres -> ``(N, 48, 48)``
     float32 in {0.0, 1.0, 0.5}, row = sector (0 = the robot's right), column = ring (0 = nearest).

@@ -30,8 +30,7 @@ from tqdm import tqdm
 
 from lognav.envs.reward import GoalDistance, paper_reward
 from lognav.policy.actions import from_command
-from lognav.policy.networks import MAP_METHODS
-from lognav.sensing import ObservationBuilder, from_codes, to_codes
+from lognav.sensing import ENCODERS, ObservationBuilder, from_codes, to_codes
 from lognav.sim import World
 from lognav.sim.constants import V_MAX, W_MAX
 
@@ -69,6 +68,7 @@ def collect_demonstrations(
     t0 = time.perf_counter()
     rng = np.random.default_rng([seed, 7])
     sigma = np.array(noise, dtype=np.float64)
+    as_codes = ENCODERS[method].encode_codes is not None  # uint8 map codes, else float16 frames
     expert = OrcaController()
     chunks: dict[str, list] = {"frames": [], "goal": [], "act": [], "ret": []}
     kept = episodes = robot_eps = arrived_total = 0
@@ -93,7 +93,7 @@ def collect_demonstrations(
             noisy[:, 1] = np.clip(noisy[:, 1], -W_MAX, W_MAX)
             idx = np.flatnonzero(w.active)
             frames = obs["frames"][idx]
-            frames = to_codes(frames) if method in MAP_METHODS else frames.astype(np.float16)
+            frames = to_codes(frames) if as_codes else frames.astype(np.float16)
             prev = goal_distance[name](w)
             w.step(noisy)
             rew = paper_reward(prev, goal_distance[name](w), w.arrived, w.collided) * reward_scale

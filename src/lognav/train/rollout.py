@@ -18,7 +18,7 @@ import torch
 
 from lognav.envs.reward import GoalDistance, paper_reward
 from lognav.policy.actions import to_command
-from lognav.policy.networks import MAP_METHODS, ActorCritic
+from lognav.policy.networks import ActorCritic
 from lognav.sensing import ENCODERS, ObservationBuilder, to_codes
 from lognav.sim import World
 from lognav.train.gae import compute_gae
@@ -46,7 +46,7 @@ class RolloutWorker:
         self.worker_id = worker_id
         self.model = make_model(cfg)
         self.model.eval()
-        self.is_map = cfg["method"] in MAP_METHODS
+        self.as_codes = ENCODERS[cfg["method"]].encode_codes is not None  # uint8 codes, else float32
         self.rng = np.random.default_rng(seed)
         torch.manual_seed(seed)
         self.set_worlds(scenarios)
@@ -123,7 +123,7 @@ class RolloutWorker:
             a, lp, v = self._forward(f, g)
             t_inf += time.perf_counter() - t0
             cmd = to_command(a)
-            frames.append(to_codes(f) if self.is_map else f)
+            frames.append(to_codes(f) if self.as_codes else f)
             goals.append(g)
             acts.append(a)
             logps.append(lp)

@@ -29,7 +29,6 @@ from tqdm import tqdm
 
 from lognav.errors import LognavError
 from lognav.policy.checkpoint import atomic_torch_save, model_record, policy_record, read_checkpoint
-from lognav.policy.networks import MAP_METHODS
 from lognav.sensing import from_codes
 from lognav.train.backends import make_backend
 from lognav.train.config import TrainConfig, save_config, validate_config
@@ -248,7 +247,7 @@ class Trainer:
     # -- one epoch ---------------------------------------------------------------------------------
     def _batch(self, parts: list[dict]) -> dict:
         frames = np.concatenate([p["frames"] for p in parts])
-        if self.cfg.method in MAP_METHODS:
+        if frames.dtype == np.uint8:  # map codes (see RolloutWorker.as_codes)
             frames = from_codes(frames)
         b = {
             "frames": frames,
