@@ -23,6 +23,14 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 SHIPPED = HERE.parent / "session22-crowd12"
+
+
+def shipped_run(seed: int) -> Path:
+    """The shipped Comb1 recipe's Intel draw of `seed`: session 22 (seeds 0-3) or session 23 (4-5)."""
+    folder = SHIPPED if seed < 4 else HERE.parent / "session23-crowd12-confirm"
+    return folder / f"crowd12-comb1_s{seed}"
+
+
 SCEN = ("circle1", "circle2", "cross", "corridor")
 
 
@@ -79,7 +87,9 @@ def trial2() -> None:
         print(f"\nmean paired Env. a change over {len(gains)} seed(s): {sum(gains) / len(gains):+.3f}")
 
 
-def main() -> None:
+def comb1_table(folder: Path, prefix: str, label: str) -> None:
+    """Print the Comb1 table: each `folder/<prefix><seed>/` run beside the shipped recipe's Intel draw of
+    the same seed (session 22), with the differences' means. Session 31's summarize.py calls it too."""
     cols = [
         "run",
         *SCEN,
@@ -95,22 +105,22 @@ def main() -> None:
     print("|" + "---|" * len(cols))
     gains_bd, gains_be = [], []
     for seed in range(6):
-        run, base = HERE / f"batch2_s{seed}", SHIPPED / f"crowd12-comb1_s{seed}"
+        run, base = folder / f"{prefix}{seed}", shipped_run(seed)
         if not (run / "eval_sampled_50ep.json").exists():
             continue
         _, bd0, be0 = scores(json.loads((base / "eval_sampled_50ep.json").read_text()))
-        for label, folder in ((f"shipped recipe s{seed} (Intel)", base), (f"batch2 s{seed}", run)):
-            d = json.loads((folder / "eval_sampled_50ep.json").read_text())
+        for row_label, src in ((f"shipped recipe s{seed} (Intel)", base), (f"{label} s{seed}", run)):
+            d = json.loads((src / "eval_sampled_50ep.json").read_text())
             ar, bd, be = scores(d)
             diff = " - | - |"
-            if folder == run:
+            if src == run:
                 gains_bd.append(bd - bd0)
                 gains_be.append(be - be0)
                 diff = f" {bd - bd0:+.3f} | {be - be0:+.3f} |"
-            sd, best, best_t, wall = log_stats(folder / "log.csv")
+            sd, best, best_t, wall = log_stats(src / "log.csv")
             robot = " / ".join(f"{d[s]['collision_robot']:.3f}" for s in SCEN)
             print(
-                f"| {label} | "
+                f"| {row_label} | "
                 + " | ".join(f"{a:.3f}" for a in ar)
                 + f" | {bd:.3f} | {be:.3f} |{diff} {robot} | "
                 f"{d['corridor']['timeout']:.3f} | {sd:.3f} | {best} | {best_t / 60:.1f} | {wall / 60:.1f} |"
@@ -121,6 +131,10 @@ def main() -> None:
             f"\nmean difference against the Intel draws over {n} seed(s): "
             f"b-d {sum(gains_bd) / n:+.3f}, b-e {sum(gains_be) / n:+.3f}"
         )
+
+
+def main() -> None:
+    comb1_table(HERE, "batch2_s", "batch2")
     trial2()
 
 
