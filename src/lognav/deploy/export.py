@@ -218,7 +218,7 @@ def random_observations(model, batch: int, rng: np.random.Generator) -> tuple[np
     """Observations spanning what the encoders produce: map values {0, 0.5, 1} for the coded maps,
     [0, 1] for the range methods and `logmaplinear`; goals within 8 m in any direction."""
     shape = (batch, model.n_frames, *model.frame_shape)
-    if ENCODERS[model.method].encode_codes is not None:
+    if ENCODERS[model.method].stores_codes:
         frames = rng.choice(np.array([0.0, 0.5, 1.0], np.float32), size=shape)
     else:
         frames = rng.random(shape, dtype=np.float32)

@@ -45,6 +45,11 @@ class Encoder:
     description: str = ""
     is_map: bool = False
 
+    @property
+    def stores_codes(self) -> bool:
+        """Whether buffers keep this encoder's frames as uint8 codes (else as floats)."""
+        return self.encode_codes is not None
+
     def observation_space(self, n_frames: int = N_FRAMES) -> spaces.Dict:
         """One robot's observation space: ``frames`` Box [0, 1] ``(n_frames, *frame_shape)`` float32 and
         ``goal`` Box ``(3,)`` float32 (goal x, y in metres in the robot frame and its bearing in rad)."""

@@ -385,7 +385,7 @@ def rings_to_log_map_linear(rings: np.ndarray) -> np.ndarray:
     idx, w = _linear_table()
     flat = _flat_with_sentinel(rings - np.float32(UNKNOWN), np.float32(0.0))
     out = np.einsum("npk,pk->np", flat[:, idx], w) + np.float32(UNKNOWN)
-    return np.clip(out, 0.0, 1.0, out=out).astype(np.float32, copy=False).reshape(-1, MAP_SIZE, MAP_SIZE)
+    return np.clip(out, 0.0, 1.0, out=out).reshape(-1, MAP_SIZE, MAP_SIZE)
 
 
 def log_map_linear(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:

@@ -68,7 +68,7 @@ def collect_demonstrations(
     t0 = time.perf_counter()
     rng = np.random.default_rng([seed, 7])
     sigma = np.array(noise, dtype=np.float64)
-    as_codes = ENCODERS[method].encode_codes is not None  # uint8 map codes, else float16 frames
+    as_codes = ENCODERS[method].stores_codes  # uint8 map codes, else float16 frames
     expert = OrcaController()
     chunks: dict[str, list] = {"frames": [], "goal": [], "act": [], "ret": []}
     kept = episodes = robot_eps = arrived_total = 0

@@ -46,7 +46,7 @@ class RolloutWorker:
         self.worker_id = worker_id
         self.model = make_model(cfg)
         self.model.eval()
-        self.as_codes = ENCODERS[cfg["method"]].encode_codes is not None  # uint8 codes, else float32
+        self.as_codes = ENCODERS[cfg["method"]].stores_codes  # uint8 codes, else float32
         self.rng = np.random.default_rng(seed)
         torch.manual_seed(seed)
         self.set_worlds(scenarios)
