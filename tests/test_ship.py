@@ -8,6 +8,7 @@ import torch
 from test_train import TINY as TRAIN_TINY
 
 from lognav.cli import main
+from lognav.machine import describe, machine_info
 from lognav.policy import load_policy
 from lognav.ship import ShipError, ship
 from lognav.train import Trainer
@@ -53,8 +54,10 @@ def test_ship_writes_every_file_and_a_card_with_the_evaluation(run_dir, tmp_path
     assert "| Env. c | circle2 | logarithmic map | 0.500 |" in card
     assert "map-based" not in card  # only this model's rows (and ORCA's)
     assert "bit for bit on the CPU type that trained it; on another CPU a retrain is a fresh draw" in card
+    assert f"- trained on: {describe(machine_info())} from epoch 0" in card  # the run's own record
     rec = torch.load(tmp_path / "models" / "logmap-comb1.pt", weights_only=True)
     assert "optimizers" not in rec and rec["shipped"]["epochs_trained"] == 2 and rec["parts"] == "actor"
+    assert rec["shipped"]["trained_on"][0]["cpu"] == machine_info()["cpu"]
     assert not any(k.startswith("critic.") for k in rec["model"])
     best = torch.load(run_dir / "best.pt", weights_only=True)
     for k in ("method", "frame_shape", "n_frames", "channels"):

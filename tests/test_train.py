@@ -241,6 +241,9 @@ def test_resume_continues_epochs_and_optimizer_state(tmp_path):
     rows = list(csv.DictReader(open(tmp_path / "log.csv")))
     assert [int(x["epoch"]) for x in rows] == [1, 2, 3]
     assert r.pi_opt.state_dict()["state"][0]["step"].item() > step_before
+    machines = torch.load(tmp_path / "latest.pt", weights_only=True)["machines"]
+    assert [m["from_epoch"] for m in machines] == [0, 2]  # the machine of each train() call, resume included
+    assert all(m["cpu"] and m["torch"] == torch.__version__ for m in machines)
 
 
 def test_kill_9_mid_run_loses_at_most_the_current_epoch(tmp_path):

@@ -87,6 +87,9 @@ def _cmd_train(args) -> int:
         out = args.out or f"runs/{cfg.name}"
         trainer = Trainer(cfg, out)
         print(f"training {cfg.name} ({cfg.method}) into {out}")
+    from lognav.machine import describe, machine_info
+
+    print(f"on {describe(machine_info())}")
     row = trainer.train(minutes=args.minutes)
     print(f"done: epoch {row.get('epoch', trainer.epoch)}, best test reach rate {trainer.best_reach:.3f}")
     return 0

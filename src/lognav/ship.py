@@ -19,7 +19,6 @@ from __future__ import annotations
 import csv
 import json
 import os
-import platform
 import shutil
 from pathlib import Path
 
@@ -29,6 +28,7 @@ from lognav.errors import LognavError
 from lognav.eval.paper import ENVS, METHOD_LABELS
 from lognav.eval.report import markdown
 from lognav.eval.reproduce import TABLE_HEADERS, curve_points, table_cells
+from lognav.machine import describe, machine_info
 from lognav.policy.checkpoint import architecture, atomic_torch_save, policy_record, read_checkpoint
 from lognav.sim.constants import DT
 
@@ -55,25 +55,11 @@ def squash_note(squash: str) -> str:
     return "" if squash == "none" else f", action mean squashed by a {squash} (inside the clip box)"
 
 
-def hardware() -> dict:
-    """The machine this runs on: CPU model, logical cores, Python and torch versions."""
-    import torch
-
-    cpu = platform.processor() or "unknown"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return {
-        "cpu": cpu,
-        "logical_cores": os.cpu_count(),
-        "python": platform.python_version(),
-        "torch": str(torch.__version__),
-        "gpu": torch.cuda.get_device_name(0) if torch.cuda.is_available() else "none (CPU only)",
-    }
+def trained_on(machines: list[dict] | None) -> str:
+    """The card's words for the machines a run trained on (one per `lognav train` call, resumes included)."""
+    if not machines:
+        return "not recorded (the run predates machine records, session 32)"
+    return "; ".join(f"{describe(m)} from epoch {m.get('from_epoch', 0)}" for m in machines)
 
 
 def read_log(path: Path) -> list[dict]:
@@ -208,7 +194,7 @@ def ship(
         raise ShipError(f"{run_dir}/best.pt: config name '{name}' is not '<method>-<combo>'")
     combo = name.split("-", 1)[1]
     rows = read_log(run_dir / "log.csv")
-    hw = hardware()
+    hw = machine_info()
     models_dir.mkdir(parents=True, exist_ok=True)
 
     # the network's keyword arguments, tuples stored as lists as in every saved record
@@ -221,6 +207,7 @@ def ship(
         "samples_trained": latest["samples"],
         "wall_time_trained": latest["wall_time"],
         "hardware": hw,
+        "trained_on": latest.get("machines"),
     }
     files = [atomic_torch_save(rec, models_dir / f"{name}.pt")]
     onnx_info = None
@@ -255,6 +242,7 @@ def ship(
         f"{hw['cpu']}, {hw['logical_cores']} logical cores, {hw['gpu']}; Python {hw['python']}, "
         f"torch {hw['torch']}; PPO update on {cfg.get('device', 'cpu')}, bf16 autocast "
         f"{'on' if cfg.get('bf16') else 'off'}",
+        f"- trained on: {trained_on(latest.get('machines'))}",
         f"- retrain: `lognav train --config configs/{name}.yaml` (then `lognav ship runs/{name}`); {RETRAIN_NOTE}",
     ]
     if onnx_info:

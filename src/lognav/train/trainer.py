@@ -2,7 +2,8 @@
 
 Run directory layout (everything a run needs to be understood and resumed):
   config.yaml      the full config of the run
-  latest.pt        model + both optimizers + epoch + counters, written atomically every epoch
+  latest.pt        model + both optimizers + epoch + counters + the machine of every `train` call
+                   (`lognav.machine`, resumes included), written atomically every epoch
   best.pt          the checkpoint with the best test reach rate so far
   tested/          epoch_NNNN.pt: the policy at every tested epoch (actor only, 2.1 MB for the map methods),
                    with its test reach (`last_reach`), for choosing or averaging (`lognav average`) later
@@ -28,6 +29,7 @@ import torch
 from tqdm import tqdm
 
 from lognav.errors import LognavError
+from lognav.machine import machine_info
 from lognav.policy.checkpoint import atomic_torch_save, model_record, policy_record, read_checkpoint
 from lognav.sensing import from_codes
 from lognav.train.backends import make_backend
@@ -128,6 +130,9 @@ class Trainer:
         self.last_reach = float("nan")
         self.pretrained: dict | None = None  # statistics of the imitation warm start, once it has run
         self.demos: dict | None = None  # ORCA's demonstrations, kept for the cloning term (pretrain.bc_coef)
+        self.machines: list[
+            dict
+        ] = []  # lognav.machine.machine_info() of every train() call, with its from_epoch
         self._saved_workers: dict | None = None  # {"assignment", "states"} from latest.pt, until restored
         rng_state = None
         if resume:
@@ -160,6 +165,7 @@ class Trainer:
             best_reach=self.best_reach,
             last_reach=self.last_reach,
             pretrained=self.pretrained,
+            machines=self.machines,
             rng_state=self.rng.bit_generator.state,
             workers=workers,
             optimizers={"policy": self.pi_opt.state_dict(), "value": self.v_opt.state_dict()},
@@ -177,6 +183,7 @@ class Trainer:
         self.epoch, self.samples, self.wall = rec["epoch"], rec["samples"], rec["wall_time"]
         self.best_reach, self.last_reach = rec["best_reach"], rec["last_reach"]
         self.pretrained = rec.get("pretrained")
+        self.machines = list(rec.get("machines") or [])
         self._saved_workers = rec.get("workers")
         return rec.get("rng_state")
 
@@ -280,6 +287,7 @@ class Trainer:
         """
         cfg = self.cfg
         target = cfg.epochs if epochs is None else epochs
+        self.machines.append({**machine_info(), "from_epoch": self.epoch})
         if cfg.pretrain is not None and self.epoch == 0 and self.pretrained is None:
             self._pretrain(progress)
         if self.demos is None and any(cfg.bc_weight(e) > 0 for e in range(self.epoch, target)):
