@@ -23,3 +23,16 @@ def test_describe_reads_records_with_fewer_keys():
     assert describe({"cpu": "old", "cpu_flags": [], "logical_cores": 2, "torch": "2.3"}) == (
         "old (no AVX2), 2 logical cores, torch 2.3"
     )
+
+
+def test_the_card_names_each_machine_once_per_stretch_of_calls():
+    from lognav.ship import trained_on
+
+    a = {"cpu": "AMD EPYC", "cpu_flags": ["avx2"], "logical_cores": 2, "torch": "2.13.0"}
+    b = {**a, "cpu": "Intel Xeon", "gpu": "NVIDIA H100"}
+    line = trained_on([{**a, "from_epoch": 0}, {**a, "from_epoch": 40}, {**b, "from_epoch": 90}])
+    assert line == (
+        "AMD EPYC (avx2), 2 logical cores, torch 2.13.0 from epoch 0; "
+        "Intel Xeon (avx2), 2 logical cores, torch 2.13.0, GPU NVIDIA H100 from epoch 90"
+    )
+    assert trained_on(None).startswith("not recorded")

@@ -62,14 +62,17 @@ def machine_info() -> dict:
 
 
 def describe(info: dict) -> str:
-    """One line for logs and cards: 'AMD EPYC (avx2, avx512f, avx512_bf16), 2 logical cores, torch 2.13.0'.
-    Older records without the newer keys are described with what they have."""
+    """One line for logs and cards, e.g. 'AMD EPYC (avx2, avx512f, avx512_vnni, avx512_bf16), 2 logical cores,
+    torch 2.13.0+cpu', then a GPU and kernel pins where there are any. Older records without the newer keys
+    are described with what they have."""
     flags = info.get("cpu_flags")
-    env = info.get("kernel_env") or {}
-    text = f"{info.get('cpu', 'unknown CPU')}"
+    text = str(info.get("cpu", "unknown CPU"))
     if flags is not None:
         text += f" ({', '.join(flags) or 'no AVX2'})"
     text += f", {info.get('logical_cores', '?')} logical cores, torch {info.get('torch', '?')}"
-    if env:
-        text += ", " + ", ".join(f"{k}={v}" for k, v in env.items())
+    gpu = info.get("gpu")
+    if gpu and not gpu.startswith("none"):
+        text += f", GPU {gpu}"
+    for k, v in (info.get("kernel_env") or {}).items():
+        text += f", {k}={v}"
     return text

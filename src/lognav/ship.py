@@ -56,10 +56,16 @@ def squash_note(squash: str) -> str:
 
 
 def trained_on(machines: list[dict] | None) -> str:
-    """The card's words for the machines a run trained on (one per `lognav train` call, resumes included)."""
+    """The card's words for the machines a run trained on (one record per `lognav train` call, resumes
+    included; consecutive calls on the same machine are named once, from the first one's epoch)."""
     if not machines:
         return "not recorded (the run predates machine records, session 32)"
-    return "; ".join(f"{describe(m)} from epoch {m.get('from_epoch', 0)}" for m in machines)
+    parts: list[tuple[str, int]] = []
+    for m in machines:
+        line = describe(m)
+        if not parts or parts[-1][0] != line:
+            parts.append((line, m.get("from_epoch", 0)))
+    return "; ".join(f"{line} from epoch {epoch}" for line, epoch in parts)
 
 
 def read_log(path: Path) -> list[dict]:
