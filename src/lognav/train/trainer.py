@@ -130,9 +130,7 @@ class Trainer:
         self.last_reach = float("nan")
         self.pretrained: dict | None = None  # statistics of the imitation warm start, once it has run
         self.demos: dict | None = None  # ORCA's demonstrations, kept for the cloning term (pretrain.bc_coef)
-        self.machines: list[
-            dict
-        ] = []  # lognav.machine.machine_info() of every train() call, with its from_epoch
+        self.machines: list[dict] = []  # machine_info() of every train() call, with its from_epoch
         self._saved_workers: dict | None = None  # {"assignment", "states"} from latest.pt, until restored
         rng_state = None
         if resume:
