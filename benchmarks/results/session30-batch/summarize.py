@@ -87,9 +87,16 @@ def trial2() -> None:
         print(f"\nmean paired Env. a change over {len(gains)} seed(s): {sum(gains) / len(gains):+.3f}")
 
 
-def comb1_table(folder: Path, prefix: str, label: str) -> None:
-    """Print the Comb1 table: each `folder/<prefix><seed>/` run beside the shipped recipe's Intel draw of
-    the same seed (session 22), with the differences' means. Session 31's summarize.py calls it too."""
+def comb1_table(
+    folder: Path,
+    prefix: str,
+    label: str,
+    base_run=shipped_run,
+    base_label: str = "shipped recipe s{seed} (Intel)",
+) -> None:
+    """Print the Comb1 table: each `folder/<prefix><seed>/` run beside `base_run(seed)` (by default the
+    shipped recipe's Intel draw of the same seed, session 22), with the differences' means. Sessions 31-33's
+    summarize.py call it too (session 33 with same-CPU pairs)."""
     cols = [
         "run",
         *SCEN,
@@ -105,11 +112,11 @@ def comb1_table(folder: Path, prefix: str, label: str) -> None:
     print("|" + "---|" * len(cols))
     gains_bd, gains_be = [], []
     for seed in range(6):
-        run, base = folder / f"{prefix}{seed}", shipped_run(seed)
+        run, base = folder / f"{prefix}{seed}", base_run(seed)
         if not (run / "eval_sampled_50ep.json").exists():
             continue
         _, bd0, be0 = scores(json.loads((base / "eval_sampled_50ep.json").read_text()))
-        for row_label, src in ((f"shipped recipe s{seed} (Intel)", base), (f"{label} s{seed}", run)):
+        for row_label, src in ((base_label.format(seed=seed), base), (f"{label} s{seed}", run)):
             d = json.loads((src / "eval_sampled_50ep.json").read_text())
             ar, bd, be = scores(d)
             diff = " - | - |"
@@ -128,7 +135,7 @@ def comb1_table(folder: Path, prefix: str, label: str) -> None:
     if gains_be:
         n = len(gains_be)
         print(
-            f"\nmean difference against the Intel draws over {n} seed(s): "
+            f"\nmean difference against the {'Intel draws' if base_run is shipped_run else 'pairs'} over {n} seed(s): "
             f"b-d {sum(gains_bd) / n:+.3f}, b-e {sum(gains_be) / n:+.3f}"
         )
 
