@@ -93,10 +93,10 @@ def comb1_table(
     label: str,
     base_run=shipped_run,
     base_label: str = "shipped recipe s{seed} (Intel)",
-) -> None:
+) -> tuple[list[float], list[float]]:
     """Print the Comb1 table: each `folder/<prefix><seed>/` run beside `base_run(seed)` (by default the
     shipped recipe's Intel draw of the same seed, session 22), with the differences' means. Sessions 31-33's
-    summarize.py call it too (session 33 with same-CPU pairs)."""
+    summarize.py call it too (session 33 with same-CPU pairs). Returns the paired b-d and b-e changes, per seed."""
     cols = [
         "run",
         *SCEN,
@@ -138,6 +138,7 @@ def comb1_table(
             f"\nmean difference against the {'Intel draws' if base_run is shipped_run else 'pairs'} over {n} seed(s): "
             f"b-d {sum(gains_bd) / n:+.3f}, b-e {sum(gains_be) / n:+.3f}"
         )
+    return gains_bd, gains_be
 
 
 def main() -> None:

@@ -11,7 +11,6 @@ session 32 fixed; the Intel draws (session 22) are shown for reference only. The
 from __future__ import annotations
 
 import importlib.util
-import json
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -26,17 +25,8 @@ def session32():
     return s32
 
 
-def verdict(s30) -> None:
-    """The rule of rules.md over the seeds that have both evaluations."""
-    gains_be, gains_bd = [], []
-    for seed in range(4):
-        run, base = HERE / f"wide_s{seed}", AMD_BASELINE / f"ship_s{seed}"
-        if not (run / "eval_sampled_50ep.json").exists():
-            continue
-        _, bd, be = s30.scores(json.loads((run / "eval_sampled_50ep.json").read_text()))
-        _, bd0, be0 = s30.scores(json.loads((base / "eval_sampled_50ep.json").read_text()))
-        gains_be.append(be - be0)
-        gains_bd.append(bd - bd0)
+def verdict(gains_bd: list[float], gains_be: list[float]) -> None:
+    """The rule of rules.md over the seeds that have both evaluations (paired changes from `comb1_table`)."""
     if not gains_be:
         return
     n = len(gains_be)
@@ -59,7 +49,7 @@ def main() -> None:
     print(
         "### (16, 32, 64) against the shipped config's draw of the same seed on this AMD EPYC (session 31)\n"
     )
-    s30.comb1_table(
+    gains_bd, gains_be = s30.comb1_table(
         HERE,
         "wide_s",
         "(16, 32, 64)",
@@ -79,7 +69,7 @@ def main() -> None:
         [(f"(8, 16, 32) AMD s{seed}", AMD_BASELINE / f"ship_s{seed}") for seed in range(4)]
         + [(f"(16, 32, 64) AMD s{seed}", HERE / f"wide_s{seed}") for seed in range(4)]
     )
-    verdict(s30)
+    verdict(gains_bd, gains_be)
 
 
 if __name__ == "__main__":
