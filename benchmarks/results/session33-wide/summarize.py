@@ -6,6 +6,7 @@ Each `wide_sS/` holds the run's config, log.csv, pretrain.csv and `eval_sampled_
 protocol: 50 episodes, sampled actions, on circle1 / circle2 / cross / corridor). The pairs are session 31's
 draws of the shipped config on the same CPU type (`../session31-linear/ship_sS/`), the AMD baseline that
 session 32 fixed; the Intel draws (session 22) are shown for reference only. The rule is `rules.md`.
+`ship_s4/` is the shipped config's seed 4 from a fresh clone on this CPU, a fifth AMD baseline draw.
 """
 
 from __future__ import annotations
@@ -70,6 +71,14 @@ def main() -> None:
         + [(f"(16, 32, 64) AMD s{seed}", HERE / f"wide_s{seed}") for seed in range(4)]
     )
     verdict(gains_bd, gains_be)
+    s31.warp_table(
+        s30,
+        "The shipped config (8, 16, 32) on both CPU types (AMD: session 31's seeds 0-3, this session's seed 4)",
+        [
+            ("Intel Xeon", s30.shipped_run),
+            ("AMD EPYC", lambda seed: (HERE if seed == 4 else AMD_BASELINE) / f"ship_s{seed}"),
+        ],
+    )
 
 
 if __name__ == "__main__":
