@@ -18,6 +18,11 @@ HERE = Path(__file__).resolve().parent
 AMD_BASELINE = HERE.parent / "session31-linear"
 
 
+def amd_ship(seed: int) -> Path:
+    """The shipped config's draw of `seed` on this CPU type: session 31's (seeds 0-3) or this session's (4)."""
+    return (HERE if seed == 4 else AMD_BASELINE) / f"ship_s{seed}"
+
+
 def session32():
     """Session 32's summarize.py, whose `load` brings in sessions 30 and 31's and whose `training_table` we use."""
     spec = importlib.util.spec_from_file_location("s32", HERE.parent / "session32-isa" / "summarize.py")
@@ -27,7 +32,7 @@ def session32():
 
 
 def verdict(gains_bd: list[float], gains_be: list[float]) -> None:
-    """The rule of rules.md over the seeds that have both evaluations (paired changes from `comb1_table`)."""
+    """The rule of rules.md over seeds 0-3 (their paired changes from `comb1_table`, in seed order)."""
     if not gains_be:
         return
     n = len(gains_be)
@@ -54,29 +59,29 @@ def main() -> None:
         HERE,
         "wide_s",
         "(16, 32, 64)",
-        base_run=lambda seed: AMD_BASELINE / f"ship_s{seed}",
-        base_label="(8, 16, 32) s{seed} (AMD, session 31)",
+        base_run=amd_ship,
+        base_label="(8, 16, 32) s{seed} (AMD)",
     )
     s31.warp_table(
         s30,
         "Per seed: (8, 16, 32) on the Intel Xeon (reference), (8, 16, 32) and (16, 32, 64) on this AMD EPYC",
         [
             ("(8, 16, 32) Intel", s30.shipped_run),
-            ("(8, 16, 32) AMD", lambda seed: AMD_BASELINE / f"ship_s{seed}"),
+            ("(8, 16, 32) AMD", amd_ship),
             ("(16, 32, 64) AMD", lambda seed: HERE / f"wide_s{seed}"),
         ],
     )
     s32.training_table(
-        [(f"(8, 16, 32) AMD s{seed}", AMD_BASELINE / f"ship_s{seed}") for seed in range(4)]
-        + [(f"(16, 32, 64) AMD s{seed}", HERE / f"wide_s{seed}") for seed in range(4)]
+        [(f"(8, 16, 32) AMD s{seed}", amd_ship(seed)) for seed in range(5)]
+        + [(f"(16, 32, 64) AMD s{seed}", HERE / f"wide_s{seed}") for seed in range(5)]
     )
-    verdict(gains_bd, gains_be)
+    verdict(gains_bd[:4], gains_be[:4])  # the rule is over seeds 0-3 (all present); seed 4 is an observation
     s31.warp_table(
         s30,
         "The shipped config (8, 16, 32) on both CPU types (AMD: session 31's seeds 0-3, this session's seed 4)",
         [
             ("Intel Xeon", s30.shipped_run),
-            ("AMD EPYC", lambda seed: (HERE if seed == 4 else AMD_BASELINE) / f"ship_s{seed}"),
+            ("AMD EPYC", amd_ship),
         ],
     )
 
