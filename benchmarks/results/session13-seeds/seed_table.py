@@ -25,7 +25,7 @@ from lognav.eval.paper import ENVS as PAPER_ENVS
 from lognav.eval.paper import METHOD_LABELS as PAPER_LABELS
 from lognav.eval.paper import TABLE_II
 from lognav.eval.report import fmt, markdown
-from lognav.train.trainer import LOG_FIELDS
+from lognav.train.trainer import TIMING_FIELDS as TIMING
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE.parent
@@ -57,7 +57,6 @@ WITH_STEP_LOGS = {  # the stepped run's training log, per seed 0 / 1 / 2
     "angular": [RESULTS.parent.parent / "models/angular-comb1.csv"]
     + [HERE / f"angular-s{i}/log.csv" for i in (1, 2)],
 }
-TIMING = {k for k in LOG_FIELDS if k.startswith("t_")} | {"samples_per_s", "wall_time"}
 ENVS = {PAPER_ENVS[e]["scenarios"][0]: e for e in "bcde"}  # scenario -> Table II environment
 PAPER_LOGMAP_AR = {sc: TABLE_II[e]["logmap"][0] for sc, e in ENVS.items()}
 

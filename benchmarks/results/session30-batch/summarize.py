@@ -93,6 +93,7 @@ def comb1_table(
     label: str,
     base_run=shipped_run,
     base_label: str = "shipped recipe s{seed} (Intel)",
+    base_name: str = "Intel draws",
 ) -> tuple[list[float], list[float]]:
     """Print the Comb1 table: each `folder/<prefix><seed>/` run beside `base_run(seed)` (by default the
     shipped recipe's Intel draw of the same seed, session 22), with the differences' means. Sessions 31-33's
@@ -135,7 +136,7 @@ def comb1_table(
     if gains_be:
         n = len(gains_be)
         print(
-            f"\nmean difference against the {'Intel draws' if base_run is shipped_run else 'pairs'} over {n} seed(s): "
+            f"\nmean difference against the {base_name} over {n} seed(s): "
             f"b-d {sum(gains_bd) / n:+.3f}, b-e {sum(gains_be) / n:+.3f}"
         )
     return gains_bd, gains_be

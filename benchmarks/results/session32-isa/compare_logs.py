@@ -6,13 +6,13 @@ python compare_logs.py RUN_A/log.csv RUN_B/log.csv
 import csv
 import sys
 
-TIMING = {"samples_per_s", "wall_time", "t_collect", "t_update", "t_eval", "t_sim", "t_encode", "t_inference"}
+from lognav.train.trainer import TIMING_FIELDS
 
 with open(sys.argv[1], newline="") as f:
     a = list(csv.DictReader(f))
 with open(sys.argv[2], newline="") as f:
     b = list(csv.DictReader(f))
-keys = [k for k in a[0] if k not in TIMING and k in b[0]]
+keys = [k for k in a[0] if k not in TIMING_FIELDS and k in b[0]]
 n = min(len(a), len(b))
 diff = [(i + 1, k, a[i][k], b[i][k]) for i in range(n) for k in keys if a[i][k] != b[i][k]]
 print(

@@ -61,6 +61,7 @@ def main() -> None:
         "(16, 32, 64)",
         base_run=amd_ship,
         base_label="(8, 16, 32) s{seed} (AMD)",
+        base_name="pairs",
     )
     s31.warp_table(
         s30,

@@ -67,6 +67,8 @@ LOG_FIELDS = [
     "t_encode",
     "t_inference",
 ]
+# The columns that measure time: two runs of one seed on one machine differ only there.
+TIMING_FIELDS = frozenset(k for k in LOG_FIELDS if k.startswith("t_") or k in ("samples_per_s", "wall_time"))
 
 
 class TrainingError(LognavError, RuntimeError):
