@@ -94,10 +94,12 @@ def comb1_table(
     base_run=shipped_run,
     base_label: str = "shipped recipe s{seed} (Intel)",
     base_name: str = "Intel draws",
+    seeds=range(6),
 ) -> tuple[list[float], list[float]]:
     """Print the Comb1 table: each `folder/<prefix><seed>/` run beside `base_run(seed)` (by default the
-    shipped recipe's Intel draw of the same seed, session 22), with the differences' means. Sessions 31-33's
-    summarize.py call it too (session 33 with same-CPU pairs). Returns the paired b-d and b-e changes, per seed."""
+    shipped recipe's Intel draw of the same seed, session 22), with the differences' means, for each of
+    `seeds` that has its evaluation. Sessions 31-34's summarize.py call it too (sessions 33-34 with same-CPU
+    pairs). Returns the paired b-d and b-e changes, per seed."""
     cols = [
         "run",
         *SCEN,
@@ -112,7 +114,7 @@ def comb1_table(
     print("| " + " | ".join(cols) + " |")
     print("|" + "---|" * len(cols))
     gains_bd, gains_be = [], []
-    for seed in range(6):
+    for seed in seeds:
         run, base = folder / f"{prefix}{seed}", base_run(seed)
         if not (run / "eval_sampled_50ep.json").exists():
             continue

@@ -26,14 +26,14 @@ def logmapmax_run(seed: int) -> Path:
     return HERE.parent / folder / f"logmapmax-comb1_s{seed}"
 
 
-def warp_table(s30, title: str, columns) -> None:
-    """Per seed where every column's run has its evaluation: b-d / corridor / b-e of each column
+def warp_table(s30, title: str, columns, seeds=range(6)) -> None:
+    """Per seed of `seeds` where every column's run has its evaluation: b-d / corridor / b-e of each column
     ``(name, seed -> run folder)``, then their means; with two columns also the mean second-minus-first."""
     print(f"\n### {title}\n")
     print("| seed | " + " | ".join(f"{name} b-d / corridor / b-e" for name, _ in columns) + " |")
     print("|---|" + "---|" * len(columns))
     cells = []
-    for seed in range(6):
+    for seed in seeds:
         runs = [run(seed) for _, run in columns]
         if not all((r / "eval_sampled_50ep.json").exists() for r in runs):
             continue
