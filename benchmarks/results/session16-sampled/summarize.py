@@ -3,7 +3,9 @@
 Usage (repository root): python benchmarks/results/session16-sampled/summarize.py
 Reads results/table2/table2.json (`lognav reproduce --sampled`, this session), results/table2-mean/
 table2.json (the mean-action table of session 15, AMD EPYC) and mean-on-intel/table2.json (the same
-command as the latter, re-run this session on an Intel Xeon).
+command as the latter, re-run this session on an Intel Xeon). results/table2/ has been re-made at every
+re-ship since, so today this prints the shipped set's numbers, not session 16's `summary.md` (the one
+summary tests/test_results_summaries.py does not regenerate).
 """
 
 import json

@@ -26,7 +26,7 @@ ROOT = HERE.parents[2]
 SEEDS = (0, 1, 2)
 COMB1_BASELINES = {
     0: "benchmarks/results/session17-sampled-test/score/logmap-comb1-es_s0-epoch_0120.json",
-    3: "benchmarks/results/session17-sampled-test/runs/logmap-comb1_s3.sampled.json",
+    3: "benchmarks/results/session17-sampled-test/logmap-comb1_s3.recovered.json",
 }
 """The log map's Comb1 seed 0 and 3 draws on this CPU (session 17; seed 0's epoch-120 checkpoint is its best.pt
 under the shipped rule); seeds 1 and 2 are in `../session16-sampled/seeds/`."""

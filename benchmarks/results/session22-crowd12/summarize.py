@@ -18,7 +18,7 @@ SCENARIOS = ("circle1", "circle2", "cross", "corridor")
 BASELINES = {
     1: "benchmarks/results/session16-sampled/seeds/logmap-comb1_s1.sampled.json",
     2: "benchmarks/results/session16-sampled/seeds/logmap-comb1_s2.sampled.json",
-    3: "benchmarks/results/session17-sampled-test/runs/logmap-comb1_s3.sampled.json",
+    3: "benchmarks/results/session17-sampled-test/logmap-comb1_s3.recovered.json",
     0: "benchmarks/results/session17-sampled-test/score/logmap-comb1-es_s0-epoch_0120.json",
 }
 """The log map's draws on this CPU (Intel): seeds 1, 2 session 16, seeds 3, 0 session 17 (seed 0: the

@@ -32,7 +32,7 @@ PAIRS: dict[int, tuple[Path, Path]] = {
         RESULTS / "session22-crowd12/crowd12-comb1_s2/eval_sampled_50ep.json",
     ),
     3: (
-        RESULTS / "session17-sampled-test/runs/logmap-comb1_s3.sampled.json",
+        RESULTS / "session17-sampled-test/logmap-comb1_s3.recovered.json",
         RESULTS / "session22-crowd12/crowd12-comb1_s3/eval_sampled_50ep.json",
     ),
     4: (HERE / "logmap-comb1_s4/eval_sampled_50ep.json", HERE / "crowd12-comb1_s4/eval_sampled_50ep.json"),
