@@ -20,10 +20,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from summarize import CORRIDOR_PASS, HERE, session33, ship_run, wide_run  # noqa: E402
 
 
-def groups() -> list[tuple[str, list[Path]]]:
+def groups(s33, s30) -> list[tuple[str, list[Path]]]:
     """(label, run folders) for each group of draws, in the figure's order."""
-    s33 = session33()
-    s30 = s33.session32().load("session30-batch", "s30")
     isa = HERE.parent / "session32-isa"
     return [
         ("Intel Xeon\nshipped", [s30.shipped_run(s) for s in range(6)]),
@@ -34,12 +32,14 @@ def groups() -> list[tuple[str, list[Path]]]:
 
 
 def main() -> None:
-    drawn = groups()
+    s33 = session33()
+    s30 = s33.session32().load("session30-batch", "s30")
+    drawn = groups(s33, s30)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharex=True)
     for i, (_, runs) in enumerate(drawn):
-        docs = [json.loads((r / "eval_sampled_50ep.json").read_text()) for r in runs]
-        bd = [sum(d[s]["Ar"] for s in ("circle1", "circle2", "cross")) / 3 for d in docs]
-        corridor = [d["corridor"]["Ar"] for d in docs]
+        scored = [s30.scores(json.loads((r / "eval_sampled_50ep.json").read_text())) for r in runs]
+        bd = [b for _, b, _ in scored]
+        corridor = [ar[3] for ar, _, _ in scored]
         xs = [i + (k - (len(runs) - 1) / 2) * 0.06 for k in range(len(runs))]
         for ax, ys in zip(axes, (bd, corridor), strict=True):
             ax.scatter(xs, ys, s=28, color=f"C{i}", zorder=3)
