@@ -128,6 +128,33 @@ def test_pedestrian_stops_at_last_waypoint_or_loops(world_factory):
     np.testing.assert_allclose(w.pedestrians.discs[:, :2], [[2.0, 5.0], [1.0, 8.0]], atol=1e-9)
 
 
+@pytest.mark.parametrize("margin", [0.0, 0.03, 0.06])
+def test_robot_margin_moves_only_the_robot_contact_distance(world_factory, margin):
+    """Two robots closing head on stop where their centres first come within 0.34 m + margin (to one
+    sub-step), two passing 0.38 m apart touch only past a 0.04 m margin, and a wall still counts at the
+    true radius."""
+    w = world_factory(starts=[[0, 0, 0], [2, 0, np.pi]], goals=[[5, 0], [-3, 0]], robot_margin=margin)
+    drive(w, [V_MAX, 0.0], 100)
+    assert w.collided.all() and (w.collision_kind == HIT_ROBOT).all()
+    gap = w.poses[1, 0] - w.poses[0, 0]
+    assert 2 * ROBOT_RADIUS + margin - 0.02 - 1e-9 <= gap < 2 * ROBOT_RADIUS + margin
+    # two robots passing each other 0.38 m apart (centre to centre): contact only past a 0.04 m margin
+    passing = world_factory(
+        starts=[[0, 0, 0], [3, 0.38, np.pi]], goals=[[8, 0], [-5, 0.38]], robot_margin=margin
+    )
+    drive(passing, [V_MAX, 0.0], 60)
+    assert passing.collided.all() == (margin > 0.04) and passing.collided.any() == (margin > 0.04)
+    wall = world_factory(starts=[[0, 0, 0]], goals=FAR, walls=[[1.0, -1.0, 1.0, 1.0]], robot_margin=margin)
+    drive(wall, [V_MAX, 0.0], 100)
+    assert 1.0 - ROBOT_RADIUS < wall.poses[0, 0] <= 1.0 - ROBOT_RADIUS + 0.02 + 1e-9
+
+
+@pytest.mark.parametrize("margin", [-0.01, float("nan"), 0.5])
+def test_bad_robot_margin_raises(world_factory, margin):
+    with pytest.raises(ValueError, match="robot_margin"):
+        world_factory(starts=[[0, 0, 0]], goals=FAR, robot_margin=margin)
+
+
 def test_arrival_at_tolerance_and_arrived_robot_is_an_obstacle(world_factory):
     w = world_factory(starts=[[0, 0, 0], [3.0, 0.0, np.pi]], goals=[[1.0, 0.0], [-5.0, 0.0]])
     drive(w, [V_MAX, 0.0], 100)

@@ -71,6 +71,7 @@ def advance(
     goal_tol,
     dt,
     n_sub,
+    robot_contact,
     circles,
     segments,
     peds_from,
@@ -85,6 +86,8 @@ def advance(
 
     poses `(N, 3)` float64 (modified), actions `(N, 2)` float64 (v, w) already clipped,
     active `(N,)` bool (modified), goals `(N, 2)`, radius scalar (m), goal_tol (m), dt (s), n_sub >= 1,
+    robot_contact (m): two robots collide when their centres are closer than this (2 * radius in the
+    simulator's semantics; more with a training margin, `World(robot_margin=...)`),
     circles `(C, 3)`, segments `(S, 4)`, peds_from / peds_to `(P, 3)` pedestrian discs at the start and the
     end of the step (linearly interpolated over sub-steps), peds_visible `(P,)` bool,
     arrived / collided `(N,)` bool, kind `(N,)` int8, path_length `(N,)` float64 (all modified).
@@ -95,7 +98,7 @@ def advance(
     moving = np.zeros(n, dtype=np.bool_)
     for i in range(n):
         moving[i] = active[i]
-    two_r = 2.0 * radius
+    contact_sq = robot_contact * robot_contact
     for sub in range(n_sub):
         frac = (sub + 1.0) / n_sub
         for i in range(n):
@@ -119,7 +122,7 @@ def advance(
                     continue
                 dx = x - poses[j, 0]
                 dy = y - poses[j, 1]
-                if dx * dx + dy * dy < two_r * two_r:
+                if dx * dx + dy * dy < contact_sq:
                     hit[i] = HIT_ROBOT
                     break
             if hit[i] != 0:

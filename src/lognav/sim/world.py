@@ -64,7 +64,13 @@ class World:
     `World.from_scenario("circle2", seed=0)` builds a world and its first episode. `reset(seed)` draws a
     new episode (the same seed gives the same episode, bit for bit; `seed=None` continues the stream).
     `step(actions)` with actions `(N, 2)` (v m/s, w rad/s) moves every robot for `dt` seconds.
+
+    `robot_margin` (m, default 0) is a training option: two robots count as collided when their centres
+    are closer than 2 * radius + robot_margin, so a policy trained with it learns to keep that much more
+    room from the others. The lidar, the discs and every evaluation world keep the true radius.
     """
+
+    robot_margin: float = 0.0  # class default: worlds pickled before the option existed unpickle with 0
 
     def __init__(
         self,
@@ -74,7 +80,10 @@ class World:
         dt: float = DT,
         accel_limits: tuple[float, float] | None = None,
         respawn: bool | None = None,
+        robot_margin: float = 0.0,
     ):
+        if not (math.isfinite(robot_margin) and 0.0 <= robot_margin <= 2 * ROBOT_RADIUS):
+            raise ValueError(f"robot_margin must be in [0, {2 * ROBOT_RADIUS}] m, got {robot_margin}")
         self.scenario = scenario
         self.name = scenario.name
         self.dt = dt
@@ -83,6 +92,7 @@ class World:
         self.max_range = MAX_RANGE
         self.accel_limits = accel_limits
         self.respawn_enabled = scenario.respawn if respawn is None else respawn
+        self.robot_margin = float(robot_margin)
         self.n = scenario.n_robots
         self.max_steps = int(round(scenario.time_limit / dt))
         self._sampler = EpisodeSampler(scenario, self.radius)
@@ -196,6 +206,7 @@ class World:
             self.goal_tolerance,
             self.dt,
             n_sub,
+            2.0 * self.radius + self.robot_margin,
             self.layout.circles,
             self.layout.segments,
             peds_from,

@@ -134,6 +134,14 @@ class TrainConfig(_Strict):
         description="distance to the goal in the progress reward: 'euclidean' (the paper's) or 'geodesic' "
         "(ours, session 15 trial: the shortest path round the walls, lognav.envs.reward.GoalDistance)",
     )
+    robot_margin: float = Field(
+        default=0.0,
+        ge=0,
+        le=0.2,
+        description="ours (session 35 trial): in the PPO training worlds only, two robots count as collided "
+        "(-500, episode over) when their centres are closer than 0.34 m + this margin (m); the warm start's "
+        "ORCA demonstrations, the in-training test and every evaluation keep the true 0.34 m. 0: off",
+    )
     log_std_init: float = Field(default=-0.5, description="ours: initial std 0.61 in raw-action units")
     mean_squash: Literal["none", "tanh"] = Field(
         default="none",

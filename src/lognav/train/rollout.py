@@ -57,7 +57,12 @@ class RolloutWorker:
         self.worlds, self.builders, self.obs = [], [], []
         self.goal_distance = [GoalDistance(self.cfg["progress_distance"]) for _ in self.scenarios]
         for name in self.scenarios:
-            w = World.from_scenario(name, seed=int(self.rng.integers(2**31)), respawn=self.cfg["respawn"])
+            w = World.from_scenario(
+                name,
+                seed=int(self.rng.integers(2**31)),
+                respawn=self.cfg["respawn"],
+                robot_margin=self.cfg.get("robot_margin", 0.0),
+            )
             b = ObservationBuilder(self.cfg["method"], w.n, self.cfg["n_frames"], self.cfg["frame_stride"])
             self.worlds.append(w)
             self.builders.append(b)
