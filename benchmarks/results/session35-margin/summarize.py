@@ -1,0 +1,136 @@
+"""Session 35's tables: a 0.06 m robot-robot contact margin in the PPO training worlds, on an AMD EPYC.
+
+    python benchmarks/results/session35-margin/summarize.py > benchmarks/results/session35-margin/summary.md
+
+Each `margin_sS/` (`margin-comb1.yaml`: the shipped Comb1 log-map config with `robot_margin: 0.06`) holds the
+run's config, log.csv, pretrain.csv and `eval_sampled_50ep.json` (Table II's protocol: 50 episodes, sampled
+actions, on circle1 / circle2 / cross / corridor). Each pairs with the shipped config's default-kernel draw
+of the same seed on this CPU type (sessions 31, 33 and 34, through session 34's `ship_run`). The rule is
+`rules.md`.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import statistics
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+SEEDS = range(6)
+CORRIDOR_PASS = 0.2  # rules.md: a run "passes" the corridor at Ar >= 0.2
+SCEN = ("circle1", "circle2", "cross", "corridor")
+
+
+def session34():
+    """Session 34's summarize.py: its `ship_run` (seeds 0-7) and, through it, sessions 30-33's helpers."""
+    spec = importlib.util.spec_from_file_location(
+        "s34", HERE.parent / "session34-wide-confirm" / "summarize.py"
+    )
+    s34 = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(s34)
+    return s34
+
+
+def evaluation(run: Path) -> dict | None:
+    """The run's Table II evaluation, or None while the run has not finished."""
+    f = run / "eval_sampled_50ep.json"
+    return json.loads(f.read_text()) if f.exists() else None
+
+
+def pairs(s30, ship_run) -> list[tuple[int, dict, dict]]:
+    """(seed, shipped evaluation, margin evaluation) for each seed whose margin run has finished."""
+    out = []
+    for seed in SEEDS:
+        base, trial = evaluation(ship_run(seed)), evaluation(HERE / f"margin_s{seed}")
+        if base is not None and trial is not None:
+            out.append((seed, base, trial))
+    return out
+
+
+def mechanism_table(rows) -> None:
+    """Robot-robot contact and timeout shares of robot-episodes per environment, shipped -> margin."""
+    print(
+        "\n### Where the robots end: robot-robot contact and timeouts, shipped -> margin (robot-episodes)\n"
+    )
+    print(
+        "| seed | "
+        + " | ".join(f"{s} robot coll." for s in SCEN)
+        + " | "
+        + " | ".join(f"{s} timeout" for s in SCEN)
+        + " |"
+    )
+    print("|---|" + "---|" * (2 * len(SCEN)))
+    for seed, base, trial in rows:
+        coll = [f"{base[s]['collision_robot']:.3f} -> {trial[s]['collision_robot']:.3f}" for s in SCEN]
+        tout = [f"{base[s]['timeout']:.3f} -> {trial[s]['timeout']:.3f}" for s in SCEN]
+        print(f"| {seed} | " + " | ".join(coll + tout) + " |")
+    if rows:
+        n = len(rows)
+        for key, name in (("collision_robot", "robot contact"), ("timeout", "timeouts")):
+            means = [
+                f"{s} {sum(b[s][key] for _, b, _ in rows) / n:.3f} -> {sum(t[s][key] for _, _, t in rows) / n:.3f}"
+                for s in SCEN
+            ]
+            print(f"\nmean {name} over {n} pair(s): " + ", ".join(means))
+
+
+def verdict(s30, rows) -> None:
+    """The rule of rules.md over the finished pairs (at least three)."""
+    if not rows:
+        return
+    n = len(rows)
+    cells = [(s30.scores(b), s30.scores(t)) for _, b, t in rows]
+    g_be = [t[2] - b[2] for b, t in cells]
+    g_bd = [t[1] - b[1] for b, t in cells]
+    up = sum(g > 0 for g in g_be)
+    pass_ship = sum(b[0][3] >= CORRIDOR_PASS for b, _ in cells)
+    pass_margin = sum(t[0][3] >= CORRIDOR_PASS for _, t in cells)
+    be, bd = sum(g_be) / n, sum(g_bd) / n
+    sd = f", paired sd {statistics.stdev(g_be):.3f}" if n > 1 else ""
+    print(
+        f"\nover {n} pair(s) (seeds {', '.join(str(r[0]) for r in rows)}): mean paired b-e {be:+.3f} (up in "
+        f"{up}{sd}), b-d {bd:+.3f}; corridor passed (>= {CORRIDOR_PASS}) by the shipped config in "
+        f"{pass_ship}, with the margin in {pass_margin}"
+    )
+    if n < 3:
+        word = "undecided (fewer than three pairs)"
+    elif be >= 0.06 and up >= n - 1 and bd >= -0.02 and 2 * pass_margin >= n:
+        word = "helps"
+    elif be <= 0.02 or (2 * pass_margin < n and be < 0.06):
+        word = "no help"
+    else:
+        word = "undecided"
+    print(f"\nrule (rules.md): **{word}**")
+
+
+def main() -> None:
+    s34 = session34()
+    s33 = s34.session33()
+    s32 = s33.session32()
+    s30 = s32.load("session30-batch", "s30")
+
+    def ship_run(seed: int) -> Path:
+        return s34.ship_run(seed, s33)
+
+    print("### robot_margin 0.06 against the shipped config's draw of the same seed on this AMD EPYC\n")
+    s30.comb1_table(
+        HERE,
+        "margin_s",
+        "margin 0.06",
+        base_run=ship_run,
+        base_label="shipped s{seed} (AMD)",
+        base_name="pairs",
+        seeds=SEEDS,
+    )
+    rows = pairs(s30, ship_run)
+    mechanism_table(rows)
+    s32.training_table(
+        [(f"shipped AMD s{seed}", ship_run(seed)) for seed, _, _ in rows]
+        + [(f"margin AMD s{seed}", HERE / f"margin_s{seed}") for seed, _, _ in rows]
+    )
+    verdict(s30, rows)
+
+
+if __name__ == "__main__":
+    main()
