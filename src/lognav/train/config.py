@@ -140,7 +140,8 @@ class TrainConfig(_Strict):
         le=0.2,
         description="ours (session 35 trial): in the PPO training worlds only, two robots count as collided "
         "(-500, episode over) when their centres are closer than 0.34 m + this margin (m); the warm start's "
-        "ORCA demonstrations, the in-training test and every evaluation keep the true 0.34 m. 0: off",
+        "ORCA demonstrations, the in-training test and every evaluation keep the true 0.34 m. 0: off. 0.06 on "
+        "logmap-comb1 moved b-e by +0.011 over five paired seeds (benchmarks/results/session35-margin/)",
     )
     log_std_init: float = Field(default=-0.5, description="ours: initial std 0.61 in raw-action units")
     mean_squash: Literal["none", "tanh"] = Field(
