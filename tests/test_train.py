@@ -192,14 +192,24 @@ def test_frame_stride_reaches_the_workers_the_demonstrations_and_the_checkpoint(
     assert tiny().frame_stride == 1  # off by default: the paper's consecutive frames
 
 
-def test_robot_margin_reaches_only_the_training_worlds(tmp_path):
+def test_robot_margin_reaches_only_the_training_worlds(tmp_path, monkeypatch):
+    import lognav.eval.runner as runner
     from lognav.train.rollout import RolloutWorker
 
     cfg = tiny(epochs=1, robot_margin=0.06)
     w = RolloutWorker(cfg.model_dump(), 0, ["cross", "circle"], seed=0)
     assert [x.robot_margin for x in w.worlds] == [0.06, 0.06]
     assert RolloutWorker(tiny().model_dump(), 0, ["cross"], seed=0).worlds[0].robot_margin == 0.0
-    Trainer(cfg, tmp_path).train(progress=False)  # the in-training test (lognav.eval.runner) builds its own
+    tested = []
+
+    class Recording(runner.World):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            tested.append(self.robot_margin)
+
+    monkeypatch.setattr(runner, "World", Recording)
+    Trainer(cfg, tmp_path).train(progress=False)
+    assert tested and set(tested) == {0.0}  # the in-training test keeps the true contact distance
     assert yaml.safe_load((tmp_path / "config.yaml").read_text())["robot_margin"] == 0.06
     with pytest.raises(ConfigError, match="robot_margin"):
         tiny(robot_margin=-0.1)
