@@ -5,28 +5,22 @@
 Reads the committed log.csv of the six Intel Xeon draws (sessions 22-23, seeds 0-5) and the eight default-
 kernel AMD EPYC draws (sessions 31, 33, 34, seeds 0-7) and prints, per window of epochs, each training
 statistic's mean over the draws of each CPU (sd across draws) and a two-sided Mann-Whitney p. Then the
-epoch best.pt was taken from (the best in-training test reach, ties to the later epoch as the trainer does).
+epoch best.pt was taken from (session 30's `log_stats`: the best in-training test reach, ties to the later
+epoch as the trainer does).
 No new runs; a check for session 32's open question (where do the CPUs part?).
 """
 
 from __future__ import annotations
 
 import csv
+import importlib.util
 import math
 import statistics
 from pathlib import Path
 
 from scipy.stats import mannwhitneyu
 
-RESULTS = Path(__file__).resolve().parent.parent
-INTEL = [RESULTS / f"session22-crowd12/crowd12-comb1_s{s}" for s in range(4)] + [
-    RESULTS / f"session23-crowd12-confirm/crowd12-comb1_s{s}" for s in (4, 5)
-]
-AMD = (
-    [RESULTS / f"session31-linear/ship_s{s}" for s in range(4)]
-    + [RESULTS / "session33-wide/ship_s4"]
-    + [RESULTS / f"session34-wide-confirm/ship_s{s}" for s in (5, 6, 7)]
-)
+HERE = Path(__file__).resolve().parent
 FIELDS = ("EpRet", "TrainReach", "TrainCollide", "TrainTimeout", "ReachRate", "pi_loss", "v_loss", "entropy")
 FIELDS += ("kl", "clipfrac", "log_std_v", "log_std_w", "episodes")
 WINDOWS = ((1, 10), (11, 60), (61, 120), (121, 250))
@@ -44,14 +38,23 @@ def window_mean(log: list[dict], field: str, first: int, last: int) -> float:
     return sum(v) / len(v) if v else math.nan
 
 
-def best_epoch(log: list[dict]) -> int:
-    tested = [(float(r["ReachRate"]), int(r["epoch"])) for r in log if r["ReachRate"] not in ("", "nan")]
-    return max(tested)[1]
+def helpers():
+    """(session 30's summarize.py, the Intel runs, the AMD runs): the run folders come from the helpers that
+    every later session pairs with (session 30's `shipped_run`, session 34's `ship_run`)."""
+    spec = importlib.util.spec_from_file_location("s35", HERE / "summarize.py")
+    s35 = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(s35)
+    s34 = s35.session34()
+    s33 = s34.session33()
+    s30 = s33.session32().load("session30-batch", "s30")
+    return s30, [s30.shipped_run(seed) for seed in range(6)], [s34.ship_run(seed, s33) for seed in range(8)]
 
 
 def main() -> None:
-    logs = {"Intel": [rows(r) for r in INTEL], "AMD": [rows(r) for r in AMD]}
-    print(f"Intel Xeon draws: {len(INTEL)}, AMD EPYC draws: {len(AMD)} (the shipped Comb1 log-map config)\n")
+    s30, intel, amd = helpers()
+    runs = {"Intel": intel, "AMD": amd}
+    logs = {cpu: [rows(r) for r in folders] for cpu, folders in runs.items()}
+    print(f"Intel Xeon draws: {len(intel)}, AMD EPYC draws: {len(amd)} (the shipped Comb1 log-map config)\n")
     for first, last in WINDOWS:
         print(f"\n### Epochs {first}-{last}\n")
         print("| statistic | Intel mean (sd) | AMD mean (sd) | Mann-Whitney p |")
@@ -69,7 +72,7 @@ def main() -> None:
             print(f"| {field} | {cells[0]} | {cells[1]} | {p:.3f} |")
     print("\n### best.pt's epoch\n")
     for cpu in ("Intel", "AMD"):
-        epochs = [best_epoch(log) for log in logs[cpu]]
+        epochs = [s30.log_stats(run / "log.csv")[1] for run in runs[cpu]]
         print(f"- {cpu}: {', '.join(map(str, epochs))} (mean {statistics.mean(epochs):.0f})")
 
 

@@ -19,7 +19,6 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 SEEDS = range(6)
 CORRIDOR_PASS = 0.2  # rules.md: a run "passes" the corridor at Ar >= 0.2
-SCEN = ("circle1", "circle2", "cross", "corridor")
 
 
 def session34():
@@ -48,29 +47,29 @@ def pairs(s30, ship_run) -> list[tuple[int, dict, dict]]:
     return out
 
 
-def mechanism_table(rows) -> None:
+def mechanism_table(s30, rows) -> None:
     """Robot-robot contact and timeout shares of robot-episodes per environment, shipped -> margin."""
     print(
         "\n### Where the robots end: robot-robot contact and timeouts, shipped -> margin (robot-episodes)\n"
     )
     print(
         "| seed | "
-        + " | ".join(f"{s} robot coll." for s in SCEN)
+        + " | ".join(f"{s} robot coll." for s in s30.SCEN)
         + " | "
-        + " | ".join(f"{s} timeout" for s in SCEN)
+        + " | ".join(f"{s} timeout" for s in s30.SCEN)
         + " |"
     )
-    print("|---|" + "---|" * (2 * len(SCEN)))
+    print("|---|" + "---|" * (2 * len(s30.SCEN)))
     for seed, base, trial in rows:
-        coll = [f"{base[s]['collision_robot']:.3f} -> {trial[s]['collision_robot']:.3f}" for s in SCEN]
-        tout = [f"{base[s]['timeout']:.3f} -> {trial[s]['timeout']:.3f}" for s in SCEN]
+        coll = [f"{base[s]['collision_robot']:.3f} -> {trial[s]['collision_robot']:.3f}" for s in s30.SCEN]
+        tout = [f"{base[s]['timeout']:.3f} -> {trial[s]['timeout']:.3f}" for s in s30.SCEN]
         print(f"| {seed} | " + " | ".join(coll + tout) + " |")
     if rows:
         n = len(rows)
         for key, name in (("collision_robot", "robot contact"), ("timeout", "timeouts")):
             means = [
                 f"{s} {sum(b[s][key] for _, b, _ in rows) / n:.3f} -> {sum(t[s][key] for _, _, t in rows) / n:.3f}"
-                for s in SCEN
+                for s in s30.SCEN
             ]
             print(f"\nmean {name} over {n} pair(s): " + ", ".join(means))
 
@@ -124,7 +123,7 @@ def main() -> None:
         seeds=SEEDS,
     )
     rows = pairs(s30, ship_run)
-    mechanism_table(rows)
+    mechanism_table(s30, rows)
     s32.training_table(
         [(f"shipped AMD s{seed}", ship_run(seed)) for seed, _, _ in rows]
         + [(f"margin AMD s{seed}", HERE / f"margin_s{seed}") for seed, _, _ in rows]

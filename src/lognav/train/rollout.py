@@ -61,7 +61,7 @@ class RolloutWorker:
                 name,
                 seed=int(self.rng.integers(2**31)),
                 respawn=self.cfg["respawn"],
-                robot_margin=self.cfg.get("robot_margin", 0.0),
+                robot_margin=self.cfg["robot_margin"],
             )
             b = ObservationBuilder(self.cfg["method"], w.n, self.cfg["n_frames"], self.cfg["frame_stride"])
             self.worlds.append(w)
