@@ -37,20 +37,22 @@ def evaluation(run: Path) -> dict | None:
     return json.loads(f.read_text()) if f.exists() else None
 
 
-def pairs(s30, ship_run) -> list[tuple[int, dict, dict]]:
-    """(seed, shipped evaluation, margin evaluation) for each seed whose margin run has finished."""
+def pairs(ship_run, folder: Path = HERE, prefix: str = "margin_s") -> list[tuple[int, dict, dict]]:
+    """(seed, shipped evaluation, trial evaluation) for each seed whose trial run `folder/prefix{seed}` has
+    finished (session 36 reuses this with its own folder and prefix)."""
     out = []
     for seed in SEEDS:
-        base, trial = evaluation(ship_run(seed)), evaluation(HERE / f"margin_s{seed}")
+        base, trial = evaluation(ship_run(seed)), evaluation(folder / f"{prefix}{seed}")
         if base is not None and trial is not None:
             out.append((seed, base, trial))
     return out
 
 
-def mechanism_table(s30, rows) -> None:
-    """Robot-robot contact and timeout shares of robot-episodes per environment, shipped -> margin."""
+def mechanism_table(s30, rows, trial_name: str = "margin") -> None:
+    """Robot-robot contact and timeout shares of robot-episodes per environment, shipped -> trial."""
     print(
-        "\n### Where the robots end: robot-robot contact and timeouts, shipped -> margin (robot-episodes)\n"
+        "\n### Where the robots end: robot-robot contact and timeouts, "
+        f"shipped -> {trial_name} (robot-episodes)\n"
     )
     print(
         "| seed | "
@@ -74,8 +76,9 @@ def mechanism_table(s30, rows) -> None:
             print(f"\nmean {name} over {n} pair(s): " + ", ".join(means))
 
 
-def verdict(s30, rows) -> None:
-    """The rule of rules.md over the finished pairs (at least three)."""
+def verdict(s30, rows, trial_name: str = "the margin", bd_floor: float = -0.02) -> None:
+    """The rule of rules.md over the finished pairs (at least three); session 36's rule is the same but for
+    its b-d floor (`bd_floor`)."""
     if not rows:
         return
     n = len(rows)
@@ -84,19 +87,19 @@ def verdict(s30, rows) -> None:
     g_bd = [t[1] - b[1] for b, t in cells]
     up = sum(g > 0 for g in g_be)
     pass_ship = sum(b[0][3] >= CORRIDOR_PASS for b, _ in cells)
-    pass_margin = sum(t[0][3] >= CORRIDOR_PASS for _, t in cells)
+    pass_trial = sum(t[0][3] >= CORRIDOR_PASS for _, t in cells)
     be, bd = sum(g_be) / n, sum(g_bd) / n
     sd = f", paired sd {statistics.stdev(g_be):.3f}" if n > 1 else ""
     print(
         f"\nover {n} pair(s) (seeds {', '.join(str(r[0]) for r in rows)}): mean paired b-e {be:+.3f} (up in "
         f"{up}{sd}), b-d {bd:+.3f}; corridor passed (>= {CORRIDOR_PASS}) by the shipped config in "
-        f"{pass_ship}, with the margin in {pass_margin}"
+        f"{pass_ship}, with {trial_name} in {pass_trial}"
     )
     if n < 3:
         word = "undecided (fewer than three pairs)"
-    elif be >= 0.06 and up >= n - 1 and bd >= -0.02 and 2 * pass_margin >= n:
+    elif be >= 0.06 and up >= n - 1 and bd >= bd_floor and 2 * pass_trial >= n:
         word = "helps"
-    elif be <= 0.02 or (2 * pass_margin < n and be < 0.06):
+    elif be <= 0.02 or (2 * pass_trial < n and be < 0.06):
         word = "no help"
     else:
         word = "undecided"
@@ -122,7 +125,7 @@ def main() -> None:
         base_name="pairs",
         seeds=SEEDS,
     )
-    rows = pairs(s30, ship_run)
+    rows = pairs(ship_run)
     mechanism_table(s30, rows)
     s32.training_table(
         [(f"shipped AMD s{seed}", ship_run(seed)) for seed, _, _ in rows]
