@@ -106,7 +106,17 @@ def verdict(s30, rows, trial_name: str = "the margin", bd_floor: float = -0.02) 
     print(f"\nrule (rules.md): **{word}**")
 
 
-def main() -> None:
+def report(
+    title: str,
+    folder: Path = HERE,
+    prefix: str = "margin_s",
+    label: str = "margin 0.06",
+    short: str = "margin",
+    verdict_name: str = "the margin",
+    bd_floor: float = -0.02,
+) -> None:
+    """Every table of summary.md for the trial runs `folder/prefix{seed}` against the shipped config's AMD
+    draws of the same seeds, then the rule's verdict (session 36 calls it with its own folder and names)."""
     s34 = session34()
     s33 = s34.session33()
     s32 = s33.session32()
@@ -115,23 +125,27 @@ def main() -> None:
     def ship_run(seed: int) -> Path:
         return s34.ship_run(seed, s33)
 
-    print("### robot_margin 0.06 against the shipped config's draw of the same seed on this AMD EPYC\n")
+    print(f"### {title} against the shipped config's draw of the same seed on this AMD EPYC\n")
     s30.comb1_table(
-        HERE,
-        "margin_s",
-        "margin 0.06",
+        folder,
+        prefix,
+        label,
         base_run=ship_run,
         base_label="shipped s{seed} (AMD)",
         base_name="pairs",
         seeds=SEEDS,
     )
-    rows = pairs(ship_run)
-    mechanism_table(s30, rows)
+    rows = pairs(ship_run, folder, prefix)
+    mechanism_table(s30, rows, short)
     s32.training_table(
         [(f"shipped AMD s{seed}", ship_run(seed)) for seed, _, _ in rows]
-        + [(f"margin AMD s{seed}", HERE / f"margin_s{seed}") for seed, _, _ in rows]
+        + [(f"{short} AMD s{seed}", folder / f"{prefix}{seed}") for seed, _, _ in rows]
     )
-    verdict(s30, rows)
+    verdict(s30, rows, verdict_name, bd_floor)
+
+
+def main() -> None:
+    report("robot_margin 0.06")
 
 
 if __name__ == "__main__":
