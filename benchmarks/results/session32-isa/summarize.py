@@ -16,6 +16,7 @@ from __future__ import annotations
 import csv
 import importlib.util
 import json
+import math
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -31,6 +32,23 @@ def load(folder: str, name: str):
 TRAIN_COLUMNS = ("TrainReach", "TrainCollide", "TrainTimeout", "ReachRate", "log_std_v", "log_std_w", "kl")
 
 
+def log_rows(run: Path) -> list[dict]:
+    """The rows of `run/log.csv`, one dict per epoch (values as written: strings, "" or "nan" where none)."""
+    with open(run / "log.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def window_mean(rows: list[dict], field: str, first: int, last: int) -> float:
+    """Mean of `field` over epochs `first`-`last` of `log_rows`, skipping rows without a value (untested
+    epochs); nan where no row has one."""
+    v = [
+        float(r[field])
+        for r in rows
+        if first <= int(r["epoch"]) <= last and r.get(field) not in (None, "", "nan")
+    ]
+    return sum(v) / len(v) if v else math.nan
+
+
 def training_table(runs: list[tuple[str, Path]], first: int = 100, last: int = 250) -> None:
     """Means over epochs `first`-`last` of each run's log.csv: the training worlds' outcome rates, the
     in-training test reach, the log-stds and the KL (do the CPUs train differently where they train?)."""
@@ -40,12 +58,9 @@ def training_table(runs: list[tuple[str, Path]], first: int = 100, last: int = 2
     for name, run in runs:
         if not (run / "log.csv").exists():
             continue
-        with open(run / "log.csv", newline="") as f:
-            rows = [r for r in csv.DictReader(f) if first <= int(r["epoch"]) <= last]
-        cells = []
-        for c in TRAIN_COLUMNS:
-            v = [float(r[c]) for r in rows if r.get(c) not in (None, "", "nan")]
-            cells.append(f"{sum(v) / len(v):.3f}" if v else "-")
+        rows = log_rows(run)
+        means = [window_mean(rows, c, first, last) for c in TRAIN_COLUMNS]
+        cells = ["-" if math.isnan(m) else f"{m:.3f}" for m in means]
         print(f"| {name} | " + " | ".join(cells) + " |")
 
 

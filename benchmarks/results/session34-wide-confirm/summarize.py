@@ -60,9 +60,12 @@ def pairs(s30, seeds, s33) -> list[tuple[int, tuple[float, float, float], tuple[
     return out
 
 
-def reading(rows, title: str) -> tuple[float, float, int, int, int]:
+def reading(
+    rows, title: str, shipped: str = "by the shipped widths", trial: str = "by (16, 32, 64)"
+) -> tuple[float, float, int, int, int]:
     """Print and return the paired means of `pairs` rows: b-e gain, b-d gain, seeds with b-e up, and the
-    corridor passes of the shipped and the wide runs."""
+    corridor passes of the shipped and the trial runs (`shipped`, `trial`: how the line names them; session
+    35's verdict reads its pairs through this too)."""
     n = len(rows)
     g_be = [w[2] - s[2] for _, s, w in rows]
     g_bd = [w[0] - s[0] for _, s, w in rows]
@@ -70,10 +73,11 @@ def reading(rows, title: str) -> tuple[float, float, int, int, int]:
     pass_ship = sum(s[1] >= CORRIDOR_PASS for _, s, _ in rows)
     pass_wide = sum(w[1] >= CORRIDOR_PASS for _, _, w in rows)
     sd = f", paired sd {statistics.stdev(g_be):.3f}" if n > 1 else ""
+    lead = f"{title} " if title else ""
     print(
-        f"\n{title} over {n} pair(s) (seeds {', '.join(str(r[0]) for r in rows)}): mean paired b-e "
+        f"\n{lead}over {n} pair(s) (seeds {', '.join(str(r[0]) for r in rows)}): mean paired b-e "
         f"{sum(g_be) / n:+.3f} (up in {up}{sd}), b-d {sum(g_bd) / n:+.3f}; corridor passed (>= "
-        f"{CORRIDOR_PASS}) by the shipped widths in {pass_ship}, by (16, 32, 64) in {pass_wide}"
+        f"{CORRIDOR_PASS}) {shipped} in {pass_ship}, {trial} in {pass_wide}"
     )
     return sum(g_be) / n, sum(g_bd) / n, up, pass_ship, pass_wide
 

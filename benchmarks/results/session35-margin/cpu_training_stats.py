@@ -12,7 +12,6 @@ No new runs; a check for session 32's open question (where do the CPUs part?).
 
 from __future__ import annotations
 
-import csv
 import importlib.util
 import math
 import statistics
@@ -26,34 +25,29 @@ FIELDS += ("kl", "clipfrac", "log_std_v", "log_std_w", "episodes")
 WINDOWS = ((1, 10), (11, 60), (61, 120), (121, 250))
 
 
-def rows(run: Path) -> list[dict]:
-    with open(run / "log.csv", newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def window_mean(log: list[dict], field: str, first: int, last: int) -> float:
-    """Mean of `field` over epochs first-last (rows without a value, e.g. untested epochs, skipped)."""
-    v = [float(r[field]) for r in log if first <= int(r["epoch"]) <= last and r.get(field) not in (None, "")]
-    v = [x for x in v if not math.isnan(x)]
-    return sum(v) / len(v) if v else math.nan
-
-
 def helpers():
-    """(session 30's summarize.py, the Intel runs, the AMD runs): the run folders come from the helpers that
-    every later session pairs with (session 30's `shipped_run`, session 34's `ship_run`)."""
+    """(session 30's summarize.py, session 32's, the Intel runs, the AMD runs): the run folders come from the
+    helpers that every later session pairs with (session 30's `shipped_run`, session 34's `ship_run`);
+    session 32's brings `log_rows` and `window_mean`."""
     spec = importlib.util.spec_from_file_location("s35", HERE / "summarize.py")
     s35 = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(s35)
     s34 = s35.session34()
     s33 = s34.session33()
-    s30 = s33.session32().load("session30-batch", "s30")
-    return s30, [s30.shipped_run(seed) for seed in range(6)], [s34.ship_run(seed, s33) for seed in range(8)]
+    s32 = s33.session32()
+    s30 = s32.load("session30-batch", "s30")
+    return (
+        s30,
+        s32,
+        [s30.shipped_run(seed) for seed in range(6)],
+        [s34.ship_run(seed, s33) for seed in range(8)],
+    )
 
 
 def main() -> None:
-    s30, intel, amd = helpers()
+    s30, s32, intel, amd = helpers()
     runs = {"Intel": intel, "AMD": amd}
-    logs = {cpu: [rows(r) for r in folders] for cpu, folders in runs.items()}
+    logs = {cpu: [s32.log_rows(r) for r in folders] for cpu, folders in runs.items()}
     print(f"Intel Xeon draws: {len(intel)}, AMD EPYC draws: {len(amd)} (the shipped Comb1 log-map config)\n")
     for first, last in WINDOWS:
         print(f"\n### Epochs {first}-{last}\n")
@@ -62,7 +56,7 @@ def main() -> None:
         for field in FIELDS:
             cells, groups = [], []
             for cpu in ("Intel", "AMD"):
-                v = [window_mean(log, field, first, last) for log in logs[cpu]]
+                v = [s32.window_mean(log, field, first, last) for log in logs[cpu]]
                 v = [x for x in v if not math.isnan(x)]
                 groups.append(v)
                 cells.append(f"{statistics.mean(v):.4f} ({statistics.stdev(v):.4f})" if len(v) > 1 else "-")

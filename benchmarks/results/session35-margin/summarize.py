@@ -13,12 +13,10 @@ from __future__ import annotations
 
 import importlib.util
 import json
-import statistics
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 SEEDS = range(6)
-CORRIDOR_PASS = 0.2  # rules.md: a run "passes" the corridor at Ar >= 0.2
 
 
 def session34():
@@ -76,25 +74,19 @@ def mechanism_table(s30, rows, trial_name: str = "margin") -> None:
             print(f"\nmean {name} over {n} pair(s): " + ", ".join(means))
 
 
-def verdict(s30, rows, trial_name: str = "the margin", bd_floor: float = -0.02) -> None:
-    """The rule of rules.md over the finished pairs (at least three); session 36's rule is the same but for
-    its b-d floor (`bd_floor`)."""
+def verdict(s34, s30, rows, trial_name: str = "the margin", bd_floor: float = -0.02) -> None:
+    """The rule of rules.md over the finished pairs (at least three), their paired means through session
+    34's `reading`; session 36's rule is the same but for its b-d floor (`bd_floor`)."""
     if not rows:
         return
     n = len(rows)
-    cells = [(s30.scores(b), s30.scores(t)) for _, b, t in rows]
-    g_be = [t[2] - b[2] for b, t in cells]
-    g_bd = [t[1] - b[1] for b, t in cells]
-    up = sum(g > 0 for g in g_be)
-    pass_ship = sum(b[0][3] >= CORRIDOR_PASS for b, _ in cells)
-    pass_trial = sum(t[0][3] >= CORRIDOR_PASS for _, t in cells)
-    be, bd = sum(g_be) / n, sum(g_bd) / n
-    sd = f", paired sd {statistics.stdev(g_be):.3f}" if n > 1 else ""
-    print(
-        f"\nover {n} pair(s) (seeds {', '.join(str(r[0]) for r in rows)}): mean paired b-e {be:+.3f} (up in "
-        f"{up}{sd}), b-d {bd:+.3f}; corridor passed (>= {CORRIDOR_PASS}) by the shipped config in "
-        f"{pass_ship}, with {trial_name} in {pass_trial}"
-    )
+
+    def cells(d: dict) -> tuple[float, float, float]:  # (b-d, corridor, b-e), as session 34's pairs give
+        ar, bd, be = s30.scores(d)
+        return bd, ar[3], be
+
+    scored = [(seed, cells(b), cells(t)) for seed, b, t in rows]
+    be, bd, up, _, pass_trial = s34.reading(scored, "", "by the shipped config", f"with {trial_name}")
     if n < 3:
         word = "undecided (fewer than three pairs)"
     elif be >= 0.06 and up >= n - 1 and bd >= bd_floor and 2 * pass_trial >= n:
@@ -141,7 +133,7 @@ def report(
         [(f"shipped AMD s{seed}", ship_run(seed)) for seed, _, _ in rows]
         + [(f"{short} AMD s{seed}", folder / f"{prefix}{seed}") for seed, _, _ in rows]
     )
-    verdict(s30, rows, verdict_name, bd_floor)
+    verdict(s34, s30, rows, verdict_name, bd_floor)
 
 
 def main() -> None:
