@@ -46,14 +46,15 @@ def model_record(model: ActorCritic) -> dict:
         "frame_stride": model.frame_stride,
         "channels": list(model.channels),
         "mean_squash": model.mean_squash,
+        "std_mode": model.std_mode,
         "model": model.state_dict(),
     }
 
 
 def architecture(record: dict) -> dict:
     """The `ActorCritic` keyword arguments of a checkpoint record (method, frame_shape, n_frames, channels,
-    frame_stride, mean_squash; checkpoints before session 8 have no frame_stride: 1, before session 27 no
-    mean_squash: "none")."""
+    frame_stride, mean_squash, std_mode; checkpoints before session 8 have no frame_stride: 1, before session
+    27 no mean_squash: "none", before session 37 no std_mode: "parameter")."""
     return {
         "method": record["method"],
         "frame_shape": tuple(record["frame_shape"]),
@@ -61,6 +62,7 @@ def architecture(record: dict) -> dict:
         "channels": tuple(record["channels"]),
         "frame_stride": int(record.get("frame_stride", 1)),
         "mean_squash": str(record.get("mean_squash", "none")),
+        "std_mode": str(record.get("std_mode", "parameter")),
     }
 
 
@@ -126,13 +128,12 @@ class Policy:
         goal = torch.as_tensor(np.asarray(obs["goal"], dtype=np.float32))
         if frames.shape[0] == 0:
             return np.zeros((0, 2), np.float32)
-        mean = self.model.actor(frames, goal).numpy()
-        if not deterministic:
-            rng = rng or np.random.default_rng()
-            mean = (
-                mean + rng.standard_normal(mean.shape).astype(np.float32) * self.model.log_std.exp().numpy()
-            )
-        return to_command(mean)
+        if deterministic:
+            return to_command(self.model.actor(frames, goal).numpy())
+        mean, log_std = self.model.mean_log_std(frames, goal)
+        rng = rng or np.random.default_rng()
+        noise = rng.standard_normal(tuple(mean.shape)).astype(np.float32)
+        return to_command(mean.numpy() + noise * log_std.exp().numpy())
 
 
 def load_model(path: str | Path) -> tuple[ActorCritic, dict]:

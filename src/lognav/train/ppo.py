@@ -29,10 +29,10 @@ def ppo_losses(model: ActorCritic, frames, goal, act, old_logp, adv, ret, clip: 
     losses stay float32.
     """
     with torch.autocast(frames.device.type, dtype=torch.bfloat16, enabled=bf16):
-        mean = model.actor(frames, goal)
+        mean, log_std = model.mean_log_std(frames, goal)
         value = model.value(frames, goal)
     mean, value = mean.float(), value.float()
-    dist = torch.distributions.Normal(mean, model.log_std.exp().expand_as(mean))
+    dist = torch.distributions.Normal(mean, log_std.exp().expand_as(mean))
     logp = dist.log_prob(act).sum(-1)
     log_ratio = logp - old_logp
     ratio = log_ratio.exp()

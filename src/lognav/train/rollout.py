@@ -34,6 +34,7 @@ def make_model(cfg: dict) -> ActorCritic:
         cfg["log_std_init"],
         frame_stride=cfg["frame_stride"],
         mean_squash=cfg["mean_squash"],
+        std_mode=cfg["std_mode"],
     )
 
 

@@ -252,6 +252,15 @@ class Trainer:
         atomic_torch_save(self._record(), self.run_dir / "latest.pt")
 
     # -- one epoch ---------------------------------------------------------------------------------
+    @torch.no_grad()
+    def _mean_log_std(self, batch: dict) -> list[float]:
+        """(v, w) log-std: the parameter, or with std_mode "state" its mean over the epoch's first 500 samples."""
+        if self.model.std_mode == "parameter":
+            return self.model.log_std.tolist()
+        n = min(500, int(batch["act"].shape[0]))
+        _, log_std = self.learner.mean_log_std(batch["frames"][:n], batch["goal"][:n])
+        return log_std.mean(0).tolist()
+
     def _batch(self, parts: list[dict]) -> dict:
         frames = np.concatenate([p["frames"] for p in parts])
         if frames.dtype == np.uint8:  # map codes (see RolloutWorker.as_codes)
@@ -388,8 +397,7 @@ class Trainer:
                     "episodes": ended,
                     **stats,
                     "explained_var": explained,
-                    "log_std_v": self.model.log_std[0].item(),
-                    "log_std_w": self.model.log_std[1].item(),
+                    **dict(zip(("log_std_v", "log_std_w"), self._mean_log_std(batch), strict=True)),
                     "samples_per_s": n / (t_collect + t_update),
                     "wall_time": self.wall,
                     "t_collect": t_collect,
