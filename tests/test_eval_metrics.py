@@ -16,6 +16,7 @@ from lognav.eval.metrics import (
     ar_standard_error,
     jsonable,
     min_pairwise_gap,
+    nearest_gaps,
 )
 from lognav.eval.paper import env_a_pooled
 from lognav.eval.runner import evaluate, run_episode
@@ -115,6 +116,14 @@ def test_no_arrival_gives_nan_atd_with_count_zero_and_null_in_json():
 def test_aggregate_needs_records():
     with pytest.raises(ValueError):
         aggregate([])
+
+
+def test_nearest_gaps_by_hand():
+    r = 0.17
+    np.testing.assert_allclose(
+        nearest_gaps([[0, 0], [3, 4], [0, 1]], r), np.array([1.0, 3.0 * 2**0.5, 1.0]) - 2 * r
+    )
+    assert nearest_gaps([[0, 0]], r).tolist() == [np.inf] and nearest_gaps(np.zeros((0, 2)), r).size == 0
 
 
 def test_min_pairwise_gap_by_hand():

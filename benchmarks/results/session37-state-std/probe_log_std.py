@@ -19,6 +19,7 @@ import numpy as np
 import torch
 
 from lognav.eval.controllers import LearnedController
+from lognav.eval.metrics import nearest_gaps
 from lognav.policy import load_policy, to_command
 from lognav.sim import World
 from lognav.sim.constants import ROBOT_RADIUS
@@ -27,13 +28,6 @@ SCENARIOS = ("circle2", "cross", "corridor")
 EPISODES = 3
 GAP_BINS = (0.0, 0.3, 0.8, 2.0, np.inf)  # gap to the nearest robot (m)
 SPEED_BINS = (0.0, 0.1, 0.4, np.inf)  # the mean action's v (m/s): standing, slow, driving
-
-
-def gaps(poses: np.ndarray) -> np.ndarray:
-    """`(N,)` gap (m) from each robot's disc to the nearest other robot's disc."""
-    d = np.linalg.norm(poses[:, None, :2] - poses[None, :, :2], axis=-1)
-    np.fill_diagonal(d, np.inf)
-    return d.min(1) - 2 * ROBOT_RADIUS
 
 
 class Recording:
@@ -69,7 +63,7 @@ def record(policy, scenario: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             act = ctrl.act(world)
             active = world.active.copy()
             out_ls.append(rec.log_std[active])
-            out_gap.append(gaps(world.poses)[active])
+            out_gap.append(nearest_gaps(world.poses[:, :2], ROBOT_RADIUS)[active])
             out_v.append(rec.speed[active])
             world.step(act)
     return np.concatenate(out_ls), np.concatenate(out_gap), np.concatenate(out_v)

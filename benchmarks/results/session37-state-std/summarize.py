@@ -19,7 +19,6 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 PREFIX = "statestd_s"
 BD_FLOOR = -0.03  # rules.md: "mean paired b-d gain >= -0.03"
-SCENARIOS = ("circle1", "circle2", "cross", "corridor")
 
 
 def session35():
@@ -30,28 +29,28 @@ def session35():
     return module
 
 
-def noise_table() -> None:
-    """Each trial draw's Ar with sampled actions (Table II) and with the mean action, per environment."""
+def noise_table(s30) -> None:
+    """Each trial draw's Ar with sampled actions (Table II) and with the mean action, per environment
+    (`s30`: session 30's summarize.py, whose SCEN and scores read an evaluation)."""
     runs = sorted(p for p in HERE.glob(f"{PREFIX}*") if (p / "eval_mean_50ep.json").exists())
     if not runs:
         return
     print("\n### What the per-state noise does: sampled -> mean action, Ar per environment\n")
-    print("| run | " + " | ".join(SCENARIOS) + " | b-e |")
-    print("|---|" + "---|" * (len(SCENARIOS) + 1))
+    print("| run | " + " | ".join(s30.SCEN) + " | b-e |")
+    print("|---|" + "---|" * (len(s30.SCEN) + 1))
     for run in runs:
         sampled, mean = (
             json.loads((run / f).read_text()) for f in ("eval_sampled_50ep.json", "eval_mean_50ep.json")
         )
-        cells = [f"{sampled[s]['Ar']:.3f} -> {mean[s]['Ar']:.3f}" for s in SCENARIOS]
-        be = [sum(d[s]["Ar"] for s in SCENARIOS) / len(SCENARIOS) for d in (sampled, mean)]
+        cells = [f"{sampled[s]['Ar']:.3f} -> {mean[s]['Ar']:.3f}" for s in s30.SCEN]
+        be = [s30.scores(d)[2] for d in (sampled, mean)]
         print(f"| {run.name} | " + " | ".join(cells) + f" | {be[0]:.3f} -> {be[1]:.3f} |")
 
 
 def main() -> None:
-    session35().report(
-        "std_mode state", HERE, PREFIX, "state std", "statestd", "the per-state log-std", BD_FLOOR
-    )
-    noise_table()
+    s35 = session35()
+    s35.report("std_mode state", HERE, PREFIX, "state std", "statestd", "the per-state log-std", BD_FLOOR)
+    noise_table(s35.session34().session33().session32().load("session30-batch", "s30"))
 
 
 if __name__ == "__main__":

@@ -158,7 +158,7 @@ def export_onnx(policy, out: str | Path, *, verify: bool = True, seed: int = 0) 
     import torch
 
     model, source, extra = _load_model(policy)
-    if getattr(model, "std_mode", "parameter") != "parameter":
+    if model.std_mode != "parameter":
         raise DeployError(
             f"{source or 'this policy'}: std_mode '{model.std_mode}' (a per-state log-std, session 37 trial) is not "
             "exported: the ONNX file carries one log-std in its metadata; export a 'parameter' model"

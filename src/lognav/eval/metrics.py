@@ -93,15 +93,20 @@ class EpisodeRecord:
         return int(self.arrived.shape[0])
 
 
-def min_pairwise_gap(positions, radius: float) -> float:
-    """Smallest centre-to-centre distance minus 2 radius over all pairs of `(N, 2)` positions (NaN if N < 2)."""
+def nearest_gaps(positions, radius: float) -> np.ndarray:
+    """`(N,)` m: each of `(N, 2)` positions' centre distance to the nearest other one minus 2 radius (inf if
+    N < 2)."""
     p = np.asarray(positions, dtype=np.float64).reshape(-1, 2)
-    if p.shape[0] < 2:
-        return math.nan
     d = p[:, None, :] - p[None, :, :]
     dist = np.sqrt((d**2).sum(-1))
-    iu = np.triu_indices(p.shape[0], 1)
-    return float(dist[iu].min() - 2 * radius)
+    np.fill_diagonal(dist, np.inf)
+    return dist.min(1) - 2 * radius if p.shape[0] else np.zeros(0)
+
+
+def min_pairwise_gap(positions, radius: float) -> float:
+    """Smallest centre-to-centre distance minus 2 radius over all pairs of `(N, 2)` positions (NaN if N < 2)."""
+    gaps = nearest_gaps(positions, radius)
+    return float(gaps.min()) if gaps.size >= 2 else math.nan
 
 
 class EpisodeRecorder:

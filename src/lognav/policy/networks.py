@@ -40,7 +40,20 @@ def _conv_out(size: int, layers: int) -> int:
     return size
 
 
-class MapNet(nn.Module):
+class _Trunk(nn.Module):
+    """What both trunks share: `forward` = `out(features(frames, goal))`; a subclass builds `head` and
+    `out_tanh` and defines `features` (`(B, hidden)`, the last hidden layer)."""
+
+    def out(self, h: torch.Tensor) -> torch.Tensor:
+        """The head (and the optional tanh) on `features`' output."""
+        out = self.head(h)
+        return torch.tanh(out) if self.out_tanh else out
+
+    def forward(self, frames: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
+        return self.out(self.features(frames, goal))
+
+
+class MapNet(_Trunk):
     """Conv trunk on `(B, k, 48, 48)` maps + goal `(B, 3)` -> `(B, out_dim)`."""
 
     def __init__(
@@ -71,16 +84,8 @@ class MapNet(nn.Module):
         h = self.fc1(self.conv(frames.contiguous(memory_format=torch.channels_last)))
         return self.fc2(torch.cat([h, goal * GOAL_SCALE.to(goal.device)], dim=1))
 
-    def out(self, h: torch.Tensor) -> torch.Tensor:
-        """The head (and the optional tanh) on `features`' output."""
-        out = self.head(h)
-        return torch.tanh(out) if self.out_tanh else out
 
-    def forward(self, frames: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
-        return self.out(self.features(frames, goal))
-
-
-class RangeNet(nn.Module):
+class RangeNet(_Trunk):
     """1D conv trunk on `(B, k, L)` ranges + goal `(B, 3)` -> `(B, out_dim)` (Fan et al. 2020)."""
 
     def __init__(
@@ -101,14 +106,6 @@ class RangeNet(nn.Module):
         """`(B, hidden[1])`: the last hidden layer, the head's input."""
         h = self.fc1(self.conv(frames))
         return self.fc2(torch.cat([h, goal * GOAL_SCALE.to(goal.device)], dim=1))
-
-    def out(self, h: torch.Tensor) -> torch.Tensor:
-        """The head (and the optional tanh) on `features`' output."""
-        out = self.head(h)
-        return torch.tanh(out) if self.out_tanh else out
-
-    def forward(self, frames: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
-        return self.out(self.features(frames, goal))
 
 
 def make_net(
