@@ -114,6 +114,22 @@ def _cmd_ship(args) -> int:
     return 0
 
 
+def _cmd_pick(args) -> int:
+    from lognav.ship import PICK_LATE_FROM, pick_run
+
+    chosen, scores = pick_run(args.run_dir)
+    if args.path_only:
+        print(chosen.run)
+        return 0
+    print(f"| run | seed | best test reach (epoch) | mean test reach from epoch {PICK_LATE_FROM} | pick |")
+    print("|---|---|---|---|---|")
+    for s in scores:
+        mark = "**pick**" if s is chosen else ""
+        print(f"| {s.run} | {s.seed} | {s.best_reach:.3f} ({s.best_epoch}) | {s.late_reach:.3f} | {mark} |")
+    print(f"\npick: {chosen.run} (ship it with `lognav ship {chosen.run}`)")
+    return 0
+
+
 def _cmd_cards(args) -> int:
     from lognav.ship import refresh_card_evaluation
 
@@ -175,6 +191,14 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--no-onnx", action="store_true", help="skip the ONNX export")
     s.set_defaults(fn=_cmd_ship)
+
+    s = sub.add_parser(
+        "pick",
+        help="the best of several seeds of one recipe by the in-training test (highest best test reach)",
+    )
+    s.add_argument("run_dir", nargs="+", help="training run directories of one config, seeds apart")
+    s.add_argument("--path-only", action="store_true", help="print only the pick's run directory")
+    s.set_defaults(fn=_cmd_pick)
 
     s = sub.add_parser(
         "cards", help="rewrite the evaluation section of shipped model cards from reproduce tables"

@@ -20,6 +20,7 @@ import csv
 import json
 import os
 import shutil
+from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
@@ -71,6 +72,71 @@ def trained_on(machines: list[dict] | None) -> str:
 def read_log(path: Path) -> list[dict]:
     with path.open(newline="") as f:
         return list(csv.DictReader(f))
+
+
+PICK_LATE_FROM = 100
+"""The pick's tie-break averages the test reach of the epochs from this one on (session 38's rule)."""
+
+
+@dataclass(frozen=True)
+class RunScore:
+    """What the pick of seeds reads from one training run's log.csv (test reach: the in-training test's
+    arrive rate, log.csv's `ReachRate`, the number best.pt is chosen by)."""
+
+    run: Path
+    seed: int
+    best_reach: float
+    best_epoch: int
+    late_reach: float
+    """mean test reach over the tested epochs from PICK_LATE_FROM on (over every tested epoch if none)"""
+
+
+def score_run(run_dir: str | Path) -> RunScore:
+    """The pick's reading of `run_dir` (its log.csv and config.yaml); raises ShipError naming the file."""
+    run_dir = Path(run_dir)
+    for f in ("log.csv", "config.yaml"):
+        if not (run_dir / f).is_file():
+            raise ShipError(f"{run_dir}: no {f}; is this a lognav training run directory?")
+    tests = [
+        (int(r["epoch"]), float(r["ReachRate"]))
+        for r in read_log(run_dir / "log.csv")
+        if r.get("ReachRate") not in (None, "", "nan")
+    ]
+    if not tests:
+        raise ShipError(
+            f"{run_dir}/log.csv: no tested epoch (ReachRate); the pick needs the in-training test"
+        )
+    epoch, best = max(tests, key=lambda t: (t[1], t[0]))  # ties to the later epoch, as best.pt
+    late = [reach for e, reach in tests if e >= PICK_LATE_FROM] or [reach for _, reach in tests]
+    seed = yaml.safe_load((run_dir / "config.yaml").read_text()).get("seed", 0)
+    return RunScore(run_dir, int(seed), best, epoch, sum(late) / len(late))
+
+
+def pick(scores: list[RunScore]) -> RunScore:
+    """Session 38's pick of seeds: the highest best test reach; ties to the higher late mean, then to the
+    lower seed."""
+    return max(scores, key=lambda s: (s.best_reach, s.late_reach, -s.seed))
+
+
+def pick_run(run_dirs: list[str | Path]) -> tuple[RunScore, list[RunScore]]:
+    """(the pick, every run's score) among training runs of one recipe: their config.yaml may differ in
+    the seed only (else ShipError naming the fields), so the pick compares draws, not recipes. A config
+    that does not validate raises lognav.train.config.ConfigError."""
+    if not run_dirs:
+        raise ShipError("pick: no run directories given")
+    from lognav.train.config import load_config
+
+    scores = [score_run(r) for r in run_dirs]
+    # validated, so a field an older run's config.yaml predates reads as its default
+    configs = [load_config(s.run / "config.yaml").model_dump() for s in scores]
+    for s, cfg in zip(scores[1:], configs[1:], strict=True):
+        fields = sorted(k for k in cfg if k != "seed" and cfg[k] != configs[0][k])
+        if fields:
+            raise ShipError(
+                f"pick: {scores[0].run} and {s.run} are not draws of one recipe (config fields differ: "
+                f"{', '.join(fields)})"
+            )
+    return pick(scores), scores
 
 
 def plot_run(rows: list[dict], path: Path, title: str) -> Path:

@@ -20,6 +20,8 @@ import statistics
 from collections import defaultdict
 from pathlib import Path
 
+from lognav.ship import pick, score_run
+
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE.parent
 CROWD16_EARLIER = RESULTS / "session36-crowd16"
@@ -46,42 +48,45 @@ class Helpers:
         self.s30 = self.s32.load("session30-batch", "s30")
 
 
-def draw(h: Helpers, run: Path, seed: int) -> dict | None:
-    """One finished run: its seed, best in-training test reach (log.csv's highest `ReachRate`, best.pt's),
-    mean `ReachRate` over epochs 100-250, epochs trained, and b-d / corridor / b-e of its Table II evaluation;
-    None while the run has no evaluation."""
+def draw(h: Helpers, run: Path) -> dict | None:
+    """One finished run: its pick score (`lognav.ship.score_run`: seed, best in-training test reach, i.e.
+    best.pt's, and mean test reach over epochs 100-250), epochs trained, and b-d / corridor / b-e of its
+    Table II evaluation; None while the run has no evaluation (or, in early sessions' folders, no
+    config.yaml)."""
     ev = run / "eval_sampled_50ep.json"
-    if not (ev.exists() and (run / "log.csv").exists()):
+    if not (ev.exists() and (run / "log.csv").exists() and (run / "config.yaml").exists()):
         return None
     scores = json.loads(ev.read_text())
     if not all(s in scores for s in h.s30.SCEN):
         return None
-    rows = h.s32.log_rows(run)
-    reach = [float(r["ReachRate"]) for r in rows if r["ReachRate"] not in ("", "nan")]
-    if not reach or not all(math.isfinite(x) for x in reach):
+    score = score_run(run)
+    if not (math.isfinite(score.best_reach) and math.isfinite(score.late_reach)):
         return None
     ar, bd, be = h.s30.scores(scores)
+    epochs = int(h.s32.log_rows(run)[-1]["epoch"])
     return {
         "run": run,
-        "seed": seed,
-        "best": max(reach),
-        "late": h.s32.window_mean(rows, "ReachRate", 100, 250),
-        "epochs": int(rows[-1]["epoch"]),
+        "score": score,
+        "seed": score.seed,
+        "best": score.best_reach,
+        "late": score.late_reach,
+        "epochs": epochs,
         "bd": bd,
         "e": ar[3],
         "be": be,
     }
 
 
-def pick(draws: list[dict]) -> dict:
-    """rules.md's pick: the highest best reach; ties to the higher mean reach over epochs 100-250, then to
-    the lower seed."""
-    return max(draws, key=lambda d: (d["best"], d["late"], -d["seed"]))
+def pick_draw(draws: list[dict]) -> dict:
+    """rules.md's pick (`lognav pick`, `lognav.ship.pick`): the highest best test reach; ties to the higher
+    mean test reach over epochs 100-250, then to the lower seed."""
+    chosen = pick([d["score"] for d in draws])
+    return next(d for d in draws if d["score"] is chosen)
 
 
 def worth(draws: list[dict], k: int) -> tuple[float, float, float]:
     """Mean b-e, mean b-d and the sd of b-e of the pick over every `k`-subset of `draws`."""
-    picks = [pick(list(sub)) for sub in itertools.combinations(draws, k)]
+    picks = [pick_draw(list(sub)) for sub in itertools.combinations(draws, k)]
     be = [p["be"] for p in picks]
     return statistics.mean(be), statistics.mean(p["bd"] for p in picks), statistics.pstdev(be)
 
@@ -92,7 +97,7 @@ def part1(h: Helpers) -> None:
     for ev in sorted(RESULTS.rglob("eval_sampled_50ep.json")):
         if ev.parent.is_relative_to(HERE):
             continue
-        d = draw(h, ev.parent, 0)
+        d = draw(h, ev.parent)
         if d is not None and d["epochs"] == 250:
             runs.append(d)
     print("## 1. Does the in-training test tell good draws from bad ones? (sessions before 38)\n")
@@ -125,10 +130,10 @@ def part1(h: Helpers) -> None:
 
 def recipes(h: Helpers) -> dict[str, list[dict]]:
     """The three sets of draws of part 2, finished runs only."""
-    amd = [draw(h, h.s34.ship_run(s, h.s33), s) for s in range(8)]
-    intel = [draw(h, h.s30.shipped_run(s), s) for s in range(6)]
-    crowd16 = [draw(h, CROWD16_EARLIER / f"crowd16_s{s}", s) for s in range(5)]
-    crowd16 += [draw(h, HERE / f"crowd16_s{s}", s) for s in range(5, 10)]
+    amd = [draw(h, h.s34.ship_run(s, h.s33)) for s in range(8)]
+    intel = [draw(h, h.s30.shipped_run(s)) for s in range(6)]
+    crowd16 = [draw(h, CROWD16_EARLIER / f"crowd16_s{s}") for s in range(5)]
+    crowd16 += [draw(h, HERE / f"crowd16_s{s}") for s in range(5, 10)]
     return {
         "shipped, AMD EPYC": [d for d in amd if d],
         "shipped, Intel Xeon": [d for d in intel if d],
