@@ -112,10 +112,15 @@ def score_run(run_dir: str | Path) -> RunScore:
     return RunScore(run_dir, int(seed), best, epoch, sum(late) / len(late))
 
 
+def pick_key(score: RunScore) -> tuple[float, float, int]:
+    """Session 38's order of draws, best last: the best test reach, then the late mean, then the lower seed."""
+    return score.best_reach, score.late_reach, -score.seed
+
+
 def pick(scores: list[RunScore]) -> RunScore:
     """Session 38's pick of seeds: the highest best test reach; ties to the higher late mean, then to the
     lower seed."""
-    return max(scores, key=lambda s: (s.best_reach, s.late_reach, -s.seed))
+    return max(scores, key=pick_key)
 
 
 def pick_run(run_dirs: list[str | Path]) -> tuple[RunScore, list[RunScore]]:

@@ -13,14 +13,14 @@ is `rules.md`.
 from __future__ import annotations
 
 import importlib.util
-import itertools
 import json
 import math
+import random
 import statistics
 from collections import defaultdict
 from pathlib import Path
 
-from lognav.ship import pick, score_run
+from lognav.ship import pick_key, score_run
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE.parent
@@ -77,18 +77,17 @@ def draw(h: Helpers, run: Path) -> dict | None:
     }
 
 
-def pick_draw(draws: list[dict]) -> dict:
-    """rules.md's pick (`lognav pick`, `lognav.ship.pick`): the highest best test reach; ties to the higher
-    mean test reach over epochs 100-250, then to the lower seed."""
-    chosen = pick([d["score"] for d in draws])
-    return next(d for d in draws if d["score"] is chosen)
-
-
 def worth(draws: list[dict], k: int) -> tuple[float, float, float]:
-    """Mean b-e, mean b-d and the sd of b-e of the pick over every `k`-subset of `draws`."""
-    picks = [pick_draw(list(sub)) for sub in itertools.combinations(draws, k)]
-    be = [p["be"] for p in picks]
-    return statistics.mean(be), statistics.mean(p["bd"] for p in picks), statistics.pstdev(be)
+    """Mean b-e, mean b-d and the sd of b-e of rules.md's pick (`lognav pick`: `lognav.ship.pick_key`'s
+    order) over every `k`-subset of `draws`. Ranked best first, draw j (from 0) is the pick of the
+    C(n - 1 - j, k - 1) subsets that hold it and only draws ranked below it, of C(n, k) in all."""
+    ranked = sorted(draws, key=lambda d: pick_key(d["score"]), reverse=True)
+    n = len(ranked)
+    p = [math.comb(n - 1 - j, k - 1) / math.comb(n, k) for j in range(n)]
+    be = sum(pj * d["be"] for pj, d in zip(p, ranked, strict=True))
+    bd = sum(pj * d["bd"] for pj, d in zip(p, ranked, strict=True))
+    var = sum(pj * (d["be"] - be) ** 2 for pj, d in zip(p, ranked, strict=True))
+    return be, bd, math.sqrt(var)
 
 
 def part1(h: Helpers) -> None:
@@ -199,7 +198,25 @@ def verdict(sets: dict[str, list[dict]]) -> None:
         word = "no help"
     else:
         word = "undecided"
+    bootstrap(sets)
     print(f"\nrule (rules.md): **{word}**")
+
+
+def bootstrap(sets: dict[str, list[dict]], resamples: int = 2000) -> None:
+    """Beside the rule (added after it was fixed, not deciding): how far the K = 4 worth difference moves
+    when each set's draws are resampled with replacement (seeded)."""
+    ship, crowd = sets["shipped, AMD EPYC"], sets["crowd16, AMD EPYC"]
+    rng = random.Random(38)
+    diffs = sorted(
+        worth(rng.choices(crowd, k=len(crowd)), K_RULE)[0] - worth(rng.choices(ship, k=len(ship)), K_RULE)[0]
+        for _ in range(resamples)
+    )
+    lo, hi = diffs[int(0.05 * resamples)], diffs[int(0.95 * resamples) - 1]
+    above = sum(d > 0 for d in diffs) / resamples
+    print(
+        f"\nbeside the rule, not deciding: over {resamples} bootstrap resamples of each set's draws the K = "
+        f"{K_RULE} b-e difference lies in [{lo:+.3f}, {hi:+.3f}] (5-95 %), above zero in {above:.0%} of them"
+    )
 
 
 def fresh_pairs(h: Helpers, sets: dict[str, list[dict]]) -> None:
