@@ -198,6 +198,14 @@ def verdict(sets: dict[str, list[dict]]) -> None:
         word = "no help"
     else:
         word = "undecided"
+    fresh = [d for d in crowd if d["run"].parent == HERE]
+    if len(fresh) >= K_RULE:
+        be_f, bd_f, _ = worth(fresh, K_RULE)
+        print(
+            f"\nbeside the rule, not deciding: over this session's {len(fresh)} crowd16 draws alone (seeds "
+            f"{', '.join(str(d['seed']) for d in fresh)}, none seen when the rule was written) the pick of "
+            f"{K_RULE} scores b-e {be_f:.3f}, b-d {bd_f:.3f}"
+        )
     bootstrap(sets)
     print(f"\nrule (rules.md): **{word}**")
 
@@ -220,25 +228,27 @@ def bootstrap(sets: dict[str, list[dict]], resamples: int = 2000) -> None:
 
 
 def fresh_pairs(h: Helpers, sets: dict[str, list[dict]]) -> None:
-    """This session's crowd16 draws one by one against the shipped AMD draws of the same seeds."""
+    """This session's crowd16 draws one by one against the shipped AMD draw of the same seed (seeds 0-7
+    have one; "-" where none was trained)."""
     ship = {d["seed"]: d for d in sets["shipped, AMD EPYC"]}
-    rows = [d for d in sets["crowd16, AMD EPYC"] if d["run"].parent == HERE and d["seed"] in ship]
+    rows = [d for d in sets["crowd16, AMD EPYC"] if d["run"].parent == HERE]
     if not rows:
         return
     print("\n### This session's crowd16 draws against the shipped AMD draw of the same seed\n")
     print(
         "| seed | shipped b-d | crowd16 b-d | shipped corridor | crowd16 corridor | shipped b-e | crowd16 b-e "
-        "| b-e difference |"
+        "| b-e difference | wall (min) |"
     )
-    print("|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|")
     for d in rows:
-        s = ship[d["seed"]]
+        s = ship.get(d["seed"])
+        base = [f"{s[k]:.3f}" if s else "-" for k in ("bd", "e", "be")]
+        diff = f"{d['be'] - s['be']:+.3f}" if s else "-"
+        wall = float(h.s32.log_rows(d["run"])[-1]["wall_time"]) / 60
         print(
-            f"| {d['seed']} | {s['bd']:.3f} | {d['bd']:.3f} | {s['e']:.3f} | {d['e']:.3f} | {s['be']:.3f} | "
-            f"{d['be']:.3f} | {d['be'] - s['be']:+.3f} |"
+            f"| {d['seed']} | {base[0]} | {d['bd']:.3f} | {base[1]} | {d['e']:.3f} | {base[2]} | {d['be']:.3f} "
+            f"| {diff} | {wall:.1f} |"
         )
-    wall = [f"s{d['seed']} {float(h.s32.log_rows(d['run'])[-1]['wall_time']) / 60:.1f}" for d in rows]
-    print("\nwall time (min) of this session's runs: " + ", ".join(wall))
 
 
 def main() -> None:
