@@ -79,3 +79,16 @@ def test_cli_prints_the_ranking_or_only_the_picks_path(tmp_path, capsys):
     assert capsys.readouterr().out == f"{b}\n"
     assert main(["pick", a, str(tmp_path / "missing")]) == 2
     assert "no log.csv" in capsys.readouterr().err
+
+
+def test_configs_compare_without_resolving_scenario_paths_and_a_bad_one_is_named(tmp_path):
+    runs = [fake_run(tmp_path, f"r{seed}", seed, {20: 0.5 + seed / 10}) for seed in (0, 1)]
+    for run in runs:  # a trial scenario given relative to a checkout that is not the working directory
+        cfg = yaml.safe_load(open(f"{run}/config.yaml"))
+        cfg["scenarios"] = [{"scenario": "elsewhere/trial_crowd.yaml", "worlds": 2}]
+        yaml.safe_dump(cfg, open(f"{run}/config.yaml", "w"))
+    assert pick_run(runs)[0].seed == 1
+    cfg["method"] = "no-such-method"
+    yaml.safe_dump(cfg, open(f"{runs[1]}/config.yaml", "w"))
+    with pytest.raises(ShipError, match="r1/config.yaml: not a lognav training config"):
+        pick_run(runs)

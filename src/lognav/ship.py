@@ -123,17 +123,26 @@ def pick(scores: list[RunScore]) -> RunScore:
     return max(scores, key=pick_key)
 
 
+def _recipe(path: Path) -> dict:
+    """A run's config.yaml as TrainConfig fields: a field an older run predates reads as its default. Not
+    `load_config`: a scenario path is not resolved, so runs compare from any working directory."""
+    from pydantic import ValidationError
+
+    from lognav.train.config import TrainConfig
+
+    try:
+        return TrainConfig.model_validate(yaml.safe_load(path.read_text())).model_dump()
+    except ValidationError as e:
+        raise ShipError(f"{path}: not a lognav training config ({e.errors()[0]['msg']})") from None
+
+
 def pick_run(run_dirs: list[str | Path]) -> tuple[RunScore, list[RunScore]]:
     """(the pick, every run's score) among training runs of one recipe: their config.yaml may differ in
-    the seed only (else ShipError naming the fields), so the pick compares draws, not recipes. A config
-    that does not validate raises lognav.train.config.ConfigError."""
+    the seed only (else ShipError naming the fields), so the pick compares draws, not recipes."""
     if not run_dirs:
         raise ShipError("pick: no run directories given")
-    from lognav.train.config import load_config
-
     scores = [score_run(r) for r in run_dirs]
-    # validated, so a field an older run's config.yaml predates reads as its default
-    configs = [load_config(s.run / "config.yaml").model_dump() for s in scores]
+    configs = [_recipe(s.run / "config.yaml") for s in scores]
     for s, cfg in zip(scores[1:], configs[1:], strict=True):
         fields = sorted(k for k in cfg if k != "seed" and cfg[k] != configs[0][k])
         if fields:
