@@ -74,6 +74,15 @@ def read_log(path: Path) -> list[dict]:
         return list(csv.DictReader(f))
 
 
+def tested_reach(rows: list[dict]) -> list[tuple[int, float]]:
+    """(epoch, test reach) of the tested epochs of `read_log` rows (ReachRate is nan on the others)."""
+    return [
+        (int(float(r["epoch"])), float(r["ReachRate"]))
+        for r in rows
+        if r.get("ReachRate") not in (None, "", "nan")
+    ]
+
+
 PICK_LATE_FROM = 100
 """The pick's tie-break averages the test reach of the epochs from this one on (session 38's rule)."""
 
@@ -97,11 +106,7 @@ def score_run(run_dir: str | Path) -> RunScore:
     for f in ("log.csv", "config.yaml"):
         if not (run_dir / f).is_file():
             raise ShipError(f"{run_dir}: no {f}; is this a lognav training run directory?")
-    tests = [
-        (int(r["epoch"]), float(r["ReachRate"]))
-        for r in read_log(run_dir / "log.csv")
-        if r.get("ReachRate") not in (None, "", "nan")
-    ]
+    tests = tested_reach(read_log(run_dir / "log.csv"))
     if not tests:
         raise ShipError(
             f"{run_dir}/log.csv: no tested epoch (ReachRate); the pick needs the in-training test"
@@ -308,7 +313,7 @@ def ship(
     files.append(models_dir / f"{name}.csv")
     files.append(plot_run(rows, models_dir / f"{name}.png", f"{name}: training (seed {cfg.get('seed')})"))
 
-    tests = [(r["epoch"], float(r["ReachRate"])) for r in rows if r.get("ReachRate") not in ("", "nan")]
+    tests = tested_reach(rows)
     sizes = {p.name: p.stat().st_size for p in files if p.is_file()}
     test_actions = "sampled" if cfg.get("eval_sampled") else "deterministic"
     card = [
@@ -378,7 +383,7 @@ def ship(
         f"![training curve]({name}.png)",
         "",
         f"Per-epoch log: [`{name}.csv`]({name}.csv). In-training test reach rate by epoch: "
-        + ", ".join(f"{int(float(e))}: {r:.2f}" for e, r in tests),
+        + ", ".join(f"{e}: {r:.2f}" for e, r in tests),
         "",
         EVAL_HEADING,
         "",

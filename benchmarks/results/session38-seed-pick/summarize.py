@@ -172,6 +172,11 @@ def worth_table(sets: dict[str, list[dict]]) -> None:
             print(f"| {name} | {k} | {n} | {be:.3f} | {be - mean_be:+.3f} | {sd:.3f} | {bd:.3f} |")
 
 
+def fresh_draws(sets: dict[str, list[dict]]) -> list[dict]:
+    """This session's crowd16 draws (seeds 5-9, none seen when the rule was written)."""
+    return [d for d in sets["crowd16, AMD EPYC"] if d["run"].parent == HERE]
+
+
 def without_top(draws: list[dict]) -> list[dict]:
     """`draws` less the one with the highest b-e."""
     top = max(draws, key=lambda d: d["be"])
@@ -198,7 +203,7 @@ def verdict(sets: dict[str, list[dict]]) -> None:
         word = "no help"
     else:
         word = "undecided"
-    fresh = [d for d in crowd if d["run"].parent == HERE]
+    fresh = fresh_draws(sets)
     if len(fresh) >= K_RULE:
         be_f, bd_f, _ = worth(fresh, K_RULE)
         print(
@@ -231,7 +236,7 @@ def fresh_pairs(h: Helpers, sets: dict[str, list[dict]]) -> None:
     """This session's crowd16 draws one by one against the shipped AMD draw of the same seed (seeds 0-7
     have one; "-" where none was trained)."""
     ship = {d["seed"]: d for d in sets["shipped, AMD EPYC"]}
-    rows = [d for d in sets["crowd16, AMD EPYC"] if d["run"].parent == HERE]
+    rows = fresh_draws(sets)
     if not rows:
         return
     print("\n### This session's crowd16 draws against the shipped AMD draw of the same seed\n")
