@@ -1,0 +1,151 @@
+"""Session 39's tables: the Comb1 baselines under `crowd_walls16`, picked of four seeds as the log map is.
+
+    python benchmarks/results/session39-comb1-crowd16/summarize.py \
+        > benchmarks/results/session39-comb1-crowd16/summary.md
+
+Reads the committed run folders only: this folder's `<method>_s<S>/` (config.yaml, log.csv and the Table II
+evaluation `eval_sampled_50ep.json`: 50 episodes, sampled actions, on circle1 / circle2 / cross /
+corridor), the log map's ten `crowd_walls16` draws of sessions 36 and 38 (through session 38's script) and,
+shown only, session 24's shipped-config baseline draws (Intel Xeon). The rule is `rules.md`.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import statistics
+from pathlib import Path
+
+from lognav.ship import pick_key
+
+HERE = Path(__file__).resolve().parent
+RESULTS = HERE.parent
+METHODS = ("angular", "sensor", "gridmap")
+SEEDS = (0, 1, 2, 3)
+K_RULE = 4
+SCENARIOS = ("circle1", "circle2", "cross", "corridor")
+MARGIN = 0.05  # rules.md: ahead / behind by more than 0.05 on b-e
+
+
+def load(folder: str, name: str):
+    """An earlier session's summarize.py as a module."""
+    spec = importlib.util.spec_from_file_location(name, RESULTS / folder / "summarize.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def aav(run: Path) -> list[float]:
+    """Aav (rad/s) of `run`'s Table II evaluation on circle1 / circle2 / cross / corridor."""
+    scores = json.loads((run / "eval_sampled_50ep.json").read_text())
+    return [scores[s]["Aav"] for s in SCENARIOS]
+
+
+def the_pick(draws: list[dict]) -> dict:
+    """rules.md's pick (`lognav pick`'s order, `lognav.ship.pick_key`) among `draws`."""
+    return max(draws, key=lambda d: pick_key(d["score"]))
+
+
+def wall_min(h, run: Path) -> float:
+    """Training wall time of `run` in minutes (log.csv's last row)."""
+    return float(h.s32.log_rows(run)[-1]["wall_time"]) / 60
+
+
+def draws_table(h, name: str, draws: list[dict]) -> None:
+    pick = the_pick(draws) if len(draws) == K_RULE else None
+    print(f"\n### {name}: {len(draws)} draws\n")
+    print("| seed | best test reach | mean test reach 100-250 | b-d | corridor | b-e | wall (min) | pick |")
+    print("|---|---|---|---|---|---|---|---|")
+    for d in draws:
+        mark = "**pick**" if d is pick else ""
+        print(
+            f"| {d['seed']} | {d['best']:.3f} | {d['late']:.3f} | {d['bd']:.3f} | {d['e']:.3f} | {d['be']:.3f} "
+            f"| {wall_min(h, d['run']):.1f} | {mark} |"
+        )
+    be = [d["be"] for d in draws]
+    line = f"\nmean b-e {statistics.mean(be):.3f}"
+    if len(draws) > 2:
+        r = [statistics.correlation([d["best"] for d in draws], [d[k] for d in draws]) for k in ("bd", "be")]
+        line += (
+            f" (sd {statistics.stdev(be):.3f}); r of the best test reach with b-d {r[0]:.2f}, b-e {r[1]:.2f}"
+        )
+    print(line)
+
+
+def picks_table(rows: list[tuple[str, dict]]) -> None:
+    print("\n## 2. The picks of seeds 0-3: Ar and Aav (rad/s) on Table II's scenarios\n")
+    print("| method | pick | " + " | ".join(f"{s} Ar" for s in SCENARIOS) + " | b-d | b-e |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, d in rows:
+        ar = json.loads((d["run"] / "eval_sampled_50ep.json").read_text())
+        cells = " | ".join(f"{ar[s]['Ar']:.3f}" for s in SCENARIOS)
+        print(f"| {name} | seed {d['seed']} | {cells} | {d['bd']:.3f} | {d['be']:.3f} |")
+    print("\n| method | pick | " + " | ".join(f"{s} Aav" for s in SCENARIOS) + " |")
+    print("|---|---|---|---|---|---|")
+    for name, d in rows:
+        print(f"| {name} | seed {d['seed']} | " + " | ".join(f"{a:.3f}" for a in aav(d["run"])) + " |")
+
+
+def reading(name: str, pick: dict, logmap_pick: dict, logmap_worth: float) -> str:
+    """rules.md's reading of baseline `name`'s pick against the log map's."""
+    lead, lead_worth = logmap_pick["be"] - pick["be"], logmap_worth - pick["be"]
+    if lead > MARGIN and lead_worth > 0:
+        word = "log map ahead"
+    elif lead < -MARGIN and lead_worth < -MARGIN:
+        word = "log map behind"
+    else:
+        word = "level"
+    return (
+        f"- {name}: its pick (seed {pick['seed']}) b-e {pick['be']:.3f}; the log map's pick over seeds 0-3 "
+        f"{lead:+.3f} on it, its worth over ten draws {lead_worth:+.3f}: **{word}** (one pick against one "
+        "pick: a single draw of each pick)"
+    )
+
+
+def intel_shipped(s24) -> None:
+    """Session 24's shipped-config draws of every method (Intel Xeon; another CPU, shown only)."""
+    print("\n## 4. Shown, not compared: the shipped config's draws on the Intel Xeon (session 24)\n")
+    print("| method | seeds | b-e per seed | mean b-e | mean corridor |")
+    print("|---|---|---|---|---|")
+    for method in ("logmap", *METHODS):
+        d = s24.draws(method)
+        seeds = sorted(d)[:3]
+        be = [statistics.mean(d[s]) for s in seeds]
+        corridor = statistics.mean(d[s][3] for s in seeds)
+        cells = " / ".join(f"{v:.3f}" for v in be)
+        print(
+            f"| {method} | {', '.join(map(str, seeds))} | {cells} | {statistics.mean(be):.3f} | {corridor:.3f} |"
+        )
+
+
+def main() -> None:
+    s38 = load("session38-seed-pick", "s38")
+    h = s38.Helpers()
+    logmap = s38.recipes(h)["crowd16, AMD EPYC"]
+    logmap_first = [d for d in logmap if d["seed"] in SEEDS]
+    logmap_pick = the_pick(logmap_first)
+    logmap_worth = s38.worth(logmap, K_RULE)[0]
+    print("## 1. The draws under crowd_walls16 (AMD EPYC, 250 epochs)")
+    draws_table(h, "log map, seeds 0-3 (session 36)", logmap_first)
+    print(
+        f"\nthe log map's worth under the pick of {K_RULE} over its ten draws (session 38): b-e {logmap_worth:.3f}"
+    )
+    methods = {}
+    for m in METHODS:
+        draws = [s38.draw(h, HERE / f"{m}_s{s}") for s in SEEDS]
+        methods[m] = [d for d in draws if d]
+        if methods[m]:
+            draws_table(h, m, methods[m])
+    complete = {m: d for m, d in methods.items() if len(d) == K_RULE}
+    picks_table([("logmap", logmap_pick)] + [(m, the_pick(d)) for m, d in complete.items()])
+    print("\n## 3. The rule (rules.md), per baseline with its four draws in\n")
+    for m in METHODS:
+        if m in complete:
+            print(reading(m, the_pick(complete[m]), logmap_pick, logmap_worth))
+        else:
+            print(f"- {m}: {len(methods[m])} of {K_RULE} draws, not read")
+    intel_shipped(load("session24-comb1-seeds", "s24"))
+
+
+if __name__ == "__main__":
+    main()
