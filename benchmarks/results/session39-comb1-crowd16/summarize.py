@@ -6,7 +6,7 @@
 Reads the committed run folders only: this folder's `<method>_s<S>/` (config.yaml, log.csv and the Table II
 evaluation `eval_sampled_50ep.json`: 50 episodes, sampled actions, on circle1 / circle2 / cross /
 corridor), the log map's ten `crowd_walls16` draws of sessions 36 and 38 (through session 38's script) and,
-shown only, session 24's shipped-config baseline draws (Intel Xeon). The rule is `rules.md`.
+shown only, the shipped config's draws of sessions 22-24 (Intel Xeon). The rule is `rules.md`.
 """
 
 from __future__ import annotations
@@ -102,20 +102,29 @@ def reading(name: str, pick: dict, logmap_pick: dict, logmap_worth: float) -> st
     )
 
 
-def intel_shipped(s24) -> None:
-    """Session 24's shipped-config draws of every method (Intel Xeon; another CPU, shown only)."""
-    print("\n## 4. Shown, not compared: the shipped config's draws on the Intel Xeon (session 24)\n")
+def intel_runs(method: str) -> list[Path]:
+    """Session 24's shipped-config draws of `method`, seeds 0-2 (Intel Xeon): seed 0 is session 23's re-ship
+    run (the shipped Comb1 model), the log map's seeds 1-2 are session 22's, the baselines' session 24's."""
+    seed0 = RESULTS / "session23-crowd12-confirm" / "reship-s0" / f"{method}-comb1"
+    if method == "logmap":
+        return [seed0] + [RESULTS / "session22-crowd12" / f"crowd12-comb1_s{s}" for s in (1, 2)]
+    return [seed0] + [RESULTS / "session24-comb1-seeds" / f"{method}-comb1_s{s}" for s in (1, 2)]
+
+
+def intel_shipped() -> None:
+    """The shipped config's draws of every method on the Intel Xeon (another CPU: shown only)."""
+    print("\n## 4. Shown, not compared: the shipped config's draws on the Intel Xeon (sessions 22-24)\n")
     print("| method | seeds | b-e per seed | mean b-e | mean corridor |")
     print("|---|---|---|---|---|")
     for method in ("logmap", *METHODS):
-        d = s24.draws(method)
-        seeds = sorted(d)[:3]
-        be = [statistics.mean(d[s]) for s in seeds]
-        corridor = statistics.mean(d[s][3] for s in seeds)
+        ar = []
+        for run in intel_runs(method):
+            scores = json.loads((run / "eval_sampled_50ep.json").read_text())
+            ar.append([scores[s]["Ar"] for s in SCENARIOS])
+        be = [statistics.mean(a) for a in ar]
+        corridor = statistics.mean(a[3] for a in ar)
         cells = " / ".join(f"{v:.3f}" for v in be)
-        print(
-            f"| {method} | {', '.join(map(str, seeds))} | {cells} | {statistics.mean(be):.3f} | {corridor:.3f} |"
-        )
+        print(f"| {method} | 0, 1, 2 | {cells} | {statistics.mean(be):.3f} | {corridor:.3f} |")
 
 
 def main() -> None:
@@ -144,7 +153,7 @@ def main() -> None:
             print(reading(m, the_pick(complete[m]), logmap_pick, logmap_worth))
         else:
             print(f"- {m}: {len(methods[m])} of {K_RULE} draws, not read")
-    intel_shipped(load("session24-comb1-seeds", "s24"))
+    intel_shipped()
 
 
 if __name__ == "__main__":
