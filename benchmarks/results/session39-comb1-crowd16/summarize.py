@@ -25,6 +25,7 @@ SEEDS = (0, 1, 2, 3)
 K_RULE = 4
 SCENARIOS = ("circle1", "circle2", "cross", "corridor")
 MARGIN = 0.05  # rules.md: ahead / behind by more than 0.05 on b-e
+CORRIDOR_PASS = 0.2  # session 38's "passes the corridor"
 
 
 def load(folder: str, name: str):
@@ -102,6 +103,16 @@ def reading(name: str, pick: dict, logmap_pick: dict, logmap_worth: float) -> st
     )
 
 
+def means_table(sets: dict[str, list[dict]]) -> None:
+    """Beside the rule: the draws' means, and how many pass the corridor (Ar >= 0.2)."""
+    print("\n| draws | n | mean b-d | mean corridor | corridor >= 0.2 | mean b-e |")
+    print("|---|---|---|---|---|---|")
+    for name, draws in sets.items():
+        m = {k: statistics.mean(d[k] for d in draws) for k in ("bd", "e", "be")}
+        passed = sum(d["e"] >= CORRIDOR_PASS for d in draws)
+        print(f"| {name} | {len(draws)} | {m['bd']:.3f} | {m['e']:.3f} | {passed} | {m['be']:.3f} |")
+
+
 def intel_runs(method: str) -> list[Path]:
     """Session 24's shipped-config draws of `method`, seeds 0-2 (Intel Xeon): seed 0 is session 23's re-ship
     run (the shipped Comb1 model), the log map's seeds 1-2 are session 22's, the baselines' session 24's."""
@@ -153,6 +164,8 @@ def main() -> None:
             print(reading(m, the_pick(complete[m]), logmap_pick, logmap_worth))
         else:
             print(f"- {m}: {len(methods[m])} of {K_RULE} draws, not read")
+    sets = {"log map, seeds 0-3": logmap_first, "log map, seeds 0-9": logmap}
+    means_table(sets | {m: d for m, d in methods.items() if d})
     intel_shipped()
 
 
