@@ -16,6 +16,7 @@ import importlib.util
 import json
 import math
 import random
+import re
 import statistics
 from collections import defaultdict
 from pathlib import Path
@@ -90,11 +91,18 @@ def worth(draws: list[dict], k: int) -> tuple[float, float, float]:
     return be, bd, math.sqrt(var)
 
 
+def earlier_session(folder: str) -> bool:
+    """Whether results folder `folder` is from before session 38 (`sessionNN-...` with NN < 38; the
+    unnumbered folders are early sessions'), so later sessions' runs do not change part 1."""
+    m = re.match(r"session(\d+)-", folder)
+    return m is None or int(m.group(1)) < 38
+
+
 def part1(h: Helpers) -> None:
     """Correlation of the best in-training test reach with Table II over every earlier session's run."""
     runs = []
     for ev in sorted(RESULTS.rglob("eval_sampled_50ep.json")):
-        if ev.parent.is_relative_to(HERE):
+        if not earlier_session(ev.relative_to(RESULTS).parts[0]):
             continue
         d = draw(h, ev.parent)
         if d is not None and d["epochs"] == 250:
