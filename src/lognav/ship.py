@@ -129,16 +129,14 @@ def pick(scores: list[RunScore]) -> RunScore:
 
 
 def _recipe(path: Path) -> dict:
-    """A run's config.yaml as TrainConfig fields: a field an older run predates reads as its default. Not
-    `load_config`: a scenario path is not resolved, so runs compare from any working directory."""
-    from pydantic import ValidationError
-
-    from lognav.train.config import TrainConfig
+    """A run's config.yaml as TrainConfig fields: a field an older run predates reads as its default. The
+    scenario paths are not resolved, so runs compare from any working directory."""
+    from lognav.train.config import ConfigError, load_config
 
     try:
-        return TrainConfig.model_validate(yaml.safe_load(path.read_text())).model_dump()
-    except ValidationError as e:
-        raise ShipError(f"{path}: not a lognav training config ({e.errors()[0]['msg']})") from None
+        return load_config(path, resolve_scenarios=False).model_dump()
+    except ConfigError as e:
+        raise ShipError(f"{path}: not a lognav training config ({e})") from None
 
 
 def pick_run(run_dirs: list[str | Path]) -> tuple[RunScore, list[RunScore]]:

@@ -210,8 +210,9 @@ class TrainConfig(_Strict):
         return self.scenarios
 
 
-def load_config(path: str | Path, **overrides) -> TrainConfig:
-    """Read and validate a config file; `overrides` (not None) replace fields. Raises ConfigError."""
+def load_config(path: str | Path, *, resolve_scenarios: bool = True, **overrides) -> TrainConfig:
+    """Read and validate a config file; `overrides` (not None) replace fields. Raises ConfigError.
+    `resolve_scenarios=False` checks the fields only, not that the scenario files exist from here."""
     p = Path(path)
     if not p.is_file():
         raise ConfigError(f"{p}: config file not found")
@@ -223,10 +224,10 @@ def load_config(path: str | Path, **overrides) -> TrainConfig:
         raise ConfigError(f"{p}: expected a mapping of fields at the top level")
     data.setdefault("name", p.stem)
     data.update({k: v for k, v in overrides.items() if v is not None})
-    return validate_config(data, str(p))
+    return validate_config(data, str(p), resolve_scenarios=resolve_scenarios)
 
 
-def validate_config(data: dict, source: str = "<config>") -> TrainConfig:
+def validate_config(data: dict, source: str = "<config>", *, resolve_scenarios: bool = True) -> TrainConfig:
     try:
         cfg = TrainConfig.model_validate(data)
     except ValidationError as e:
@@ -235,6 +236,8 @@ def validate_config(data: dict, source: str = "<config>") -> TrainConfig:
             loc = ".".join(str(x) for x in err["loc"]) or "<top level>"
             lines.append(f"{source}: field '{loc}': {err['msg'].removeprefix('Value error, ')}")
         raise ConfigError("\n".join(lines)) from None
+    if not resolve_scenarios:
+        return cfg
     from lognav.scenarios.schema import ScenarioError, resolve_path
 
     specs = cfg.scenarios + (cfg.curriculum.early if cfg.curriculum else [])
