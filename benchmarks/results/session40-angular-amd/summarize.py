@@ -1,0 +1,89 @@
+"""Session 40's side check: the shipped Comb1 config's angular map on the AMD EPYC, against its Intel Xeon draws
+and its AMD draws under `crowd_walls16`.
+
+    python benchmarks/results/session40-angular-amd/summarize.py \
+        > benchmarks/results/session40-angular-amd/summary.md
+
+Reads the committed run folders only: this folder's `angular-shipped_s<S>/` (config.yaml, log.csv, Table II
+evaluation `eval_sampled_50ep.json`: 50 episodes, sampled, circle1 / circle2 / cross / corridor), session
+39's angular draws under `crowd_walls16` (through session 39's script) and session 24's Intel draws of the
+shipped config. The rule is `rules.md`.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import statistics
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+RESULTS = HERE.parent
+SEEDS = (0, 1, 2)
+
+
+def load(folder: str, name: str):
+    """An earlier session's summarize.py as a module."""
+    spec = importlib.util.spec_from_file_location(name, RESULTS / folder / "summarize.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def ar_of(run: Path, scenarios) -> list[float]:
+    """Ar on `scenarios` of `run`'s Table II evaluation."""
+    scores = json.loads((run / "eval_sampled_50ep.json").read_text())
+    return [scores[s]["Ar"] for s in scenarios]
+
+
+def table(s39, h, name: str, runs: list[Path], wall: bool) -> list[list[float]]:
+    """Print one set of draws (per seed: Ar on the four scenarios, b-d, b-e); returns their Ar lists."""
+    print(f"\n### {name}: {len(runs)} draws\n")
+    print("| seed | " + " | ".join(s39.SCENARIOS) + " | b-d | b-e |" + (" wall (min) |" if wall else ""))
+    print("|---|---|---|---|---|---|---|" + ("---|" if wall else ""))
+    rows = []
+    for run in runs:
+        ar = ar_of(run, s39.SCENARIOS)
+        seed = run.name.rsplit("_s", 1)[-1] if "_s" in run.name else "0"
+        cells = " | ".join(f"{a:.3f}" for a in ar)
+        line = f"| {seed} | {cells} | {statistics.mean(ar[:3]):.3f} | {statistics.mean(ar):.3f} |"
+        if wall:
+            line += f" {s39.wall_min(h, run):.1f} |"
+        print(line)
+        rows.append(ar)
+    if rows:
+        passed = sum(a[3] >= s39.CORRIDOR_PASS for a in rows)
+        mean_be = statistics.mean(statistics.mean(a) for a in rows)
+        mean_e = statistics.mean(a[3] for a in rows)
+        print(
+            f"\nmean b-e {mean_be:.3f}, mean corridor {mean_e:.3f}, corridor >= {s39.CORRIDOR_PASS} in {passed} "
+            f"of {len(rows)}"
+        )
+    return rows
+
+
+def reading(rows: list[list[float]], pass_at: float) -> str:
+    """rules.md's reading of the AMD draws of the shipped angular config."""
+    if len(rows) < len(SEEDS):
+        return f"{len(rows)} of {len(SEEDS)} draws: not read"
+    passed = sum(a[3] >= pass_at for a in rows)
+    word = {0: "recipe", 1: "unclear"}.get(passed, "CPU")
+    return f"{passed} of {len(SEEDS)} AMD draws pass the corridor: **{word}**"
+
+
+def main() -> None:
+    s39 = load("session39-comb1-crowd16", "s39")
+    h = s39.load("session38-seed-pick", "s38").Helpers()
+    amd = [HERE / f"angular-shipped_s{s}" for s in SEEDS]
+    amd = [r for r in amd if (r / "eval_sampled_50ep.json").exists()]
+    print("## The shipped config's angular map (crowd_walls12 + circle, 250 epochs), Table II's protocol")
+    rows = table(s39, h, "AMD EPYC (this session)", amd, wall=True)
+    table(s39, h, "Intel Xeon (sessions 23-24), shown beside", s39.intel_runs("angular"), wall=False)
+    crowd16 = [RESULTS / "session39-comb1-crowd16" / f"angular_s{s}" for s in (0, 1, 2, 3)]
+    table(s39, h, "AMD EPYC under crowd_walls16 (session 39), shown beside", crowd16, wall=False)
+    print("\n## The rule (rules.md)\n")
+    print(reading(rows, s39.CORRIDOR_PASS))
+
+
+if __name__ == "__main__":
+    main()
