@@ -138,6 +138,27 @@ def intel_shipped() -> None:
         print(f"| {method} | 0, 1, 2 | {cells} | {statistics.mean(be):.3f} | {corridor:.3f} |")
 
 
+CORRIDOR_FIELDS = ("Ar", "collision_robot", "collision_static", "timeout")
+
+
+def corridor_line(name: str, runs: list[Path]) -> None:
+    """One row of the corridor table: the means over `runs` of their corridor outcomes (robot-episodes)."""
+    rows = [json.loads((r / "eval_sampled_50ep.json").read_text())["corridor"] for r in runs]
+    cells = " | ".join(f"{statistics.mean(x[k] for x in rows):.3f}" for k in CORRIDOR_FIELDS)
+    print(f"| {name} | {len(rows)} | {cells} |")
+
+
+def corridor_table(sets: dict[str, list[dict]]) -> None:
+    """Beside the rule: how each set of draws loses the corridor (means over its draws)."""
+    print("\n## 5. Beside the rule: how the corridor is lost (means over the draws, fractions of robot-episodes)\n")
+    print("| draws | n | Ar | robot contact | static contact | timeout |")
+    print("|---|---|---|---|---|---|")
+    for name, draws in sets.items():
+        corridor_line(name, [d["run"] for d in draws])
+    for method in ("logmap", *METHODS):
+        corridor_line(f"{method}, shipped config, Intel Xeon (shown only)", intel_runs(method))
+
+
 def main() -> None:
     s38 = load("session38-seed-pick", "s38")
     h = s38.Helpers()
@@ -167,6 +188,7 @@ def main() -> None:
     sets = {"log map, seeds 0-3": logmap_first, "log map, seeds 0-9": logmap}
     means_table(sets | {m: d for m, d in methods.items() if d})
     intel_shipped()
+    corridor_table({"log map, seeds 0-9": logmap} | {m: d for m, d in methods.items() if d})
 
 
 if __name__ == "__main__":

@@ -14,12 +14,23 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import re
 import statistics
+from collections import defaultdict
 from pathlib import Path
+
+import yaml
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE.parent
 SEEDS = (0, 1, 2)
+LAST_SESSION = 40  # the survey reads folders of sessions up to this one, so later runs do not change it
+
+
+def up_to_now(folder: str) -> bool:
+    """Whether results folder `folder` is from session 40 or before (the unnumbered ones are early sessions')."""
+    m = re.match(r"session(\d+)-", folder)
+    return m is None or int(m.group(1)) <= LAST_SESSION
 
 
 def load(folder: str, name: str):
@@ -71,6 +82,44 @@ def reading(rows: list[list[float]], pass_at: float) -> str:
     return f"{passed} of {len(SEEDS)} AMD draws pass the corridor: **{word}**"
 
 
+def comb1_draws() -> dict[str, list[dict]]:
+    """Every committed Table II evaluation (`eval_sampled_50ep.json` beside a `config.yaml`) of a Comb1 model:
+    trained on worlds that include a circle and no narrow channel, whatever the recipe, CPU or epochs, in the
+    folders of sessions up to `LAST_SESSION`. Its corridor outcomes (fractions of robot-episodes), by method."""
+    out = defaultdict(list)
+    for ev in sorted(RESULTS.glob("**/eval_sampled_50ep.json")):
+        cfg_path = ev.parent / "config.yaml"
+        if not (cfg_path.exists() and up_to_now(ev.relative_to(RESULTS).parts[0])):
+            continue
+        cfg = yaml.safe_load(cfg_path.read_text())
+        worlds = [Path(str(w["scenario"])).stem for w in cfg["scenarios"]]
+        corridor = json.loads(ev.read_text()).get("corridor", {})
+        if not any("circle" in w for w in worlds) or any("narrow" in w for w in worlds):
+            continue
+        if "collision_robot" not in corridor:
+            continue
+        out[cfg["method"]].append(corridor)
+    return dict(sorted(out.items()))
+
+
+def corridor_survey(pass_at: float) -> None:
+    print("\n## Beside the rule: how every committed Comb1 draw meets the corridor\n")
+    print(
+        "Means over the draws of each method (every recipe, CPU and session; fractions of robot-episodes);"
+        "\nthe last column counts the draws where more than 0.3 of the robots touch another robot.\n"
+    )
+    print(f"| method | draws | Ar | passed (Ar >= {pass_at}) | robot contact | timeout | robot contact > 0.3 |")
+    print("|---|---|---|---|---|---|---|")
+    for method, rows in comb1_draws().items():
+        m = {k: statistics.mean(r[k] for r in rows) for k in ("Ar", "collision_robot", "timeout")}
+        passed = sum(r["Ar"] >= pass_at for r in rows)
+        hit = sum(r["collision_robot"] > 0.3 for r in rows)
+        print(
+            f"| {method} | {len(rows)} | {m['Ar']:.3f} | {passed} | {m['collision_robot']:.3f} | {m['timeout']:.3f} "
+            f"| {hit} |"
+        )
+
+
 def main() -> None:
     s39 = load("session39-comb1-crowd16", "s39")
     h = s39.load("session38-seed-pick", "s38").Helpers()
@@ -83,6 +132,7 @@ def main() -> None:
     table(s39, h, "AMD EPYC under crowd_walls16 (session 39), shown beside", crowd16, wall=False)
     print("\n## The rule (rules.md)\n")
     print(reading(rows, s39.CORRIDOR_PASS))
+    corridor_survey(s39.CORRIDOR_PASS)
 
 
 if __name__ == "__main__":
