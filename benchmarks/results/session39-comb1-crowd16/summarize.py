@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import math
 import statistics
 from pathlib import Path
 
@@ -73,7 +74,25 @@ def draws_table(h, name: str, draws: list[dict]) -> None:
     print(line)
 
 
-def picks_table(rows: list[tuple[str, dict]]) -> None:
+def normal_pdf(z: float) -> float:
+    return math.exp(-z * z / 2) / math.sqrt(2 * math.pi)
+
+
+def noise_floor(log_std_w: float, w_max: float = 0.9) -> float:
+    """Aav (rad/s) of the sampled command w = w_max clip(a, -1, 1) when the raw mean is 0 and a ~ N(0, s^2),
+    s = exp(log_std_w): E[w_max min(s |Z|, 1)] = w_max (2 s (phi(0) - phi(1/s)) + 2 (1 - Phi(1/s)))."""
+    s, t = math.exp(log_std_w), math.exp(-log_std_w)
+    tail = 1 - 0.5 * (1 + math.erf(t / math.sqrt(2)))
+    return w_max * (2 * s * (normal_pdf(0.0) - normal_pdf(t)) + 2 * tail)
+
+
+def best_log_std_w(h, d: dict) -> float:
+    """log.csv's log-std of w at the epoch of `d`'s best.pt (`lognav.ship.score_run`'s best epoch)."""
+    row = next(r for r in h.s32.log_rows(d["run"]) if int(r["epoch"]) == d["score"].best_epoch)
+    return float(row["log_std_w"])
+
+
+def picks_table(h, rows: list[tuple[str, dict]]) -> None:
     print("\n## 2. The picks of seeds 0-3: Ar and Aav (rad/s) on Table II's scenarios\n")
     print("| method | pick | " + " | ".join(f"{s} Ar" for s in SCENARIOS) + " | b-d | b-e |")
     print("|---|---|---|---|---|---|---|---|")
@@ -81,10 +100,17 @@ def picks_table(rows: list[tuple[str, dict]]) -> None:
         ar = json.loads((d["run"] / "eval_sampled_50ep.json").read_text())
         cells = " | ".join(f"{ar[s]['Ar']:.3f}" for s in SCENARIOS)
         print(f"| {name} | seed {d['seed']} | {cells} | {d['bd']:.3f} | {d['be']:.3f} |")
-    print("\n| method | pick | " + " | ".join(f"{s} Aav" for s in SCENARIOS) + " |")
-    print("|---|---|---|---|---|---|")
+    heads = " | ".join(f"{s} Aav" for s in SCENARIOS)
+    print(f"\n| method | pick | {heads} | log-std of w | Aav of the noise alone |")
+    print("|---|---|---|---|---|---|---|---|")
     for name, d in rows:
-        print(f"| {name} | seed {d['seed']} | " + " | ".join(f"{a:.3f}" for a in aav(d["run"])) + " |")
+        ls = best_log_std_w(h, d)
+        cells = " | ".join(f"{a:.3f}" for a in aav(d["run"]))
+        print(f"| {name} | seed {d['seed']} | {cells} | {ls:.3f} | {noise_floor(ls):.3f} |")
+    print(
+        "\nLog-std of w: the policy's learned (state-independent) log-std of the raw w at its best.pt; the last"
+        "\ncolumn is the Aav that this noise alone gives around a zero mean (the same for every method)."
+    )
 
 
 def reading(name: str, pick: dict, logmap_pick: dict, logmap_worth: float) -> str:
@@ -150,7 +176,9 @@ def corridor_line(name: str, runs: list[Path]) -> None:
 
 def corridor_table(sets: dict[str, list[dict]]) -> None:
     """Beside the rule: how each set of draws loses the corridor (means over its draws)."""
-    print("\n## 5. Beside the rule: how the corridor is lost (means over the draws, fractions of robot-episodes)\n")
+    print(
+        "\n## 5. Beside the rule: how the corridor is lost (means over the draws, fractions of robot-episodes)\n"
+    )
     print("| draws | n | Ar | robot contact | static contact | timeout |")
     print("|---|---|---|---|---|---|")
     for name, draws in sets.items():
@@ -178,7 +206,7 @@ def main() -> None:
         if methods[m]:
             draws_table(h, m, methods[m])
     complete = {m: d for m, d in methods.items() if len(d) == K_RULE}
-    picks_table([("logmap", logmap_pick)] + [(m, the_pick(d)) for m, d in complete.items()])
+    picks_table(h, [("logmap", logmap_pick)] + [(m, the_pick(d)) for m, d in complete.items()])
     print("\n## 3. The rule (rules.md), per baseline with its four draws in\n")
     for m in METHODS:
         if m in complete:

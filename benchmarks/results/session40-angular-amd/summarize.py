@@ -108,7 +108,9 @@ def corridor_survey(pass_at: float) -> None:
         "Means over the draws of each method (every recipe, CPU and session; fractions of robot-episodes);"
         "\nthe last column counts the draws where more than 0.3 of the robots touch another robot.\n"
     )
-    print(f"| method | draws | Ar | passed (Ar >= {pass_at}) | robot contact | timeout | robot contact > 0.3 |")
+    print(
+        f"| method | draws | Ar | passed (Ar >= {pass_at}) | robot contact | timeout | robot contact > 0.3 |"
+    )
     print("|---|---|---|---|---|---|---|")
     for method, rows in comb1_draws().items():
         m = {k: statistics.mean(r[k] for r in rows) for k in ("Ar", "collision_robot", "timeout")}
