@@ -8,8 +8,10 @@ did not arrive by where it was when it stopped (collision) or when time ran out 
 - `start room` / `goal room`: anywhere else in the room it started in / the room its goal is in.
 A timed-out robot also counts as `standing` if it moved less than 0.3 m in the last 10 s.
 
-Usage: python benchmarks/corridor_failures.py POLICY... [--episodes 50] [--threads 1]
+Usage: python benchmarks/corridor_failures.py POLICY... [--episodes 50] [--threads 1] [--sampled]
 Prints one Markdown table: per policy and outcome, the fraction of all robot-episodes in each zone.
+The mean action by default (session 14's protocol); `--sampled` samples the actions as Table II does
+(`lognav eval --sampled`: the same noise per episode seed).
 """
 
 from __future__ import annotations
@@ -41,12 +43,12 @@ def zone(xy: np.ndarray, start_x: float) -> str:
     return "start room"
 
 
-def failures(policy: str, episodes: int, threads: int) -> dict[tuple[str, str], int]:
+def failures(policy: str, episodes: int, threads: int, sampled: bool = False) -> dict[tuple[str, str], int]:
     """`{(outcome, zone): robot count}` over the episodes, plus `("standing", zone)` and `("all", "")`."""
     world = World.from_scenario("corridor", seed=0)
     walls = {tuple(np.round(w, 6)) for w in world.walls}
     assert (-HALF_LENGTH, HALF_WIDTH, HALF_LENGTH, HALF_WIDTH) in walls, "corridor.yaml geometry changed"
-    controller = make_controller(policy, torch_threads=threads)
+    controller = make_controller(policy, deterministic=not sampled, torch_threads=threads)
     window = int(round(STANDING_WINDOW_S / world.dt))
     counts: dict[tuple[str, str], int] = {("all", ""): 0}
     for seed in range(episodes):
@@ -76,10 +78,11 @@ def main() -> None:
     ap.add_argument("policies", nargs="+", help=".pt / .onnx checkpoints")
     ap.add_argument("--episodes", type=int, default=50)
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--sampled", action="store_true", help="sample the actions (Table II's protocol)")
     args = ap.parse_args()
     rows = []
     for p in args.policies:
-        c = failures(p, args.episodes, args.threads)
+        c = failures(p, args.episodes, args.threads, args.sampled)
         n = c[("all", "")]
         for outcome in ("timeout", "standing", "collision"):
             cells = [f"{c.get((outcome, z), 0) / n:.3f}" for z in ZONES]
@@ -87,7 +90,8 @@ def main() -> None:
             rows.append([label(p) if outcome == "timeout" else "", outcome, *cells, f"{total:.3f}"])
     print(markdown(["policy", "outcome", *ZONES, "all zones"], rows))
     print(
-        f"\nfractions of all robot-episodes ({args.episodes} episodes x 6 robots per policy); "
+        f"\nfractions of all robot-episodes ({args.episodes} episodes x 6 robots per policy, "
+        f"{'sampled actions' if args.sampled else 'mean action'}); "
         f"standing = a timeout that moved < {STANDING_PATH_M} m in its last {STANDING_WINDOW_S:.0f} s"
     )
 
