@@ -91,11 +91,17 @@ def worth(draws: list[dict], k: int) -> tuple[float, float, float]:
     return be, bd, math.sqrt(var)
 
 
-def earlier_session(folder: str) -> bool:
-    """Whether results folder `folder` is from before session 38 (`sessionNN-...` with NN < 38; the
-    unnumbered folders are early sessions'), so later sessions' runs do not change part 1."""
+def session_number(folder: str) -> int | None:
+    """The session of results folder `folder` (`sessionNN-...` -> NN); None for the unnumbered early ones."""
     m = re.match(r"session(\d+)-", folder)
-    return m is None or int(m.group(1)) < 38
+    return None if m is None else int(m.group(1))
+
+
+def earlier_session(folder: str) -> bool:
+    """Whether results folder `folder` is from before session 38 (the unnumbered folders are early
+    sessions'), so later sessions' runs do not change part 1."""
+    n = session_number(folder)
+    return n is None or n < 38
 
 
 def part1(h: Helpers) -> None:

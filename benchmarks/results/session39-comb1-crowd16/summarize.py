@@ -74,16 +74,11 @@ def draws_table(h, name: str, draws: list[dict]) -> None:
     print(line)
 
 
-def normal_pdf(z: float) -> float:
-    return math.exp(-z * z / 2) / math.sqrt(2 * math.pi)
-
-
 def noise_floor(log_std_w: float, w_max: float = 0.9) -> float:
     """Aav (rad/s) of the sampled command w = w_max clip(a, -1, 1) when the raw mean is 0 and a ~ N(0, s^2),
     s = exp(log_std_w): E[w_max min(s |Z|, 1)] = w_max (2 s (phi(0) - phi(1/s)) + 2 (1 - Phi(1/s)))."""
-    s, t = math.exp(log_std_w), math.exp(-log_std_w)
-    tail = 1 - 0.5 * (1 + math.erf(t / math.sqrt(2)))
-    return w_max * (2 * s * (normal_pdf(0.0) - normal_pdf(t)) + 2 * tail)
+    s, t, z = math.exp(log_std_w), math.exp(-log_std_w), statistics.NormalDist()
+    return w_max * (2 * s * (z.pdf(0.0) - z.pdf(t)) + 2 * (1 - z.cdf(t)))
 
 
 def best_log_std_w(h, d: dict) -> float:

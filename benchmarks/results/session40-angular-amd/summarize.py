@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import importlib.util
 import json
-import re
 import statistics
 from collections import defaultdict
 from pathlib import Path
@@ -27,24 +26,12 @@ SEEDS = (0, 1, 2)
 LAST_SESSION = 40  # the survey reads folders of sessions up to this one, so later runs do not change it
 
 
-def up_to_now(folder: str) -> bool:
-    """Whether results folder `folder` is from session 40 or before (the unnumbered ones are early sessions')."""
-    m = re.match(r"session(\d+)-", folder)
-    return m is None or int(m.group(1)) <= LAST_SESSION
-
-
 def load(folder: str, name: str):
     """An earlier session's summarize.py as a module."""
     spec = importlib.util.spec_from_file_location(name, RESULTS / folder / "summarize.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
-
-
-def ar_of(run: Path, scenarios) -> list[float]:
-    """Ar on `scenarios` of `run`'s Table II evaluation."""
-    scores = json.loads((run / "eval_sampled_50ep.json").read_text())
-    return [scores[s]["Ar"] for s in scenarios]
 
 
 def table(s39, h, name: str, runs: list[Path], wall: bool) -> list[list[float]]:
@@ -54,10 +41,10 @@ def table(s39, h, name: str, runs: list[Path], wall: bool) -> list[list[float]]:
     print("|---|---|---|---|---|---|---|" + ("---|" if wall else ""))
     rows = []
     for run in runs:
-        ar = ar_of(run, s39.SCENARIOS)
-        seed = run.name.rsplit("_s", 1)[-1] if "_s" in run.name else "0"
+        ar, bd, be = h.s30.scores(json.loads((run / "eval_sampled_50ep.json").read_text()))
+        seed = yaml.safe_load((run / "config.yaml").read_text())["seed"]
         cells = " | ".join(f"{a:.3f}" for a in ar)
-        line = f"| {seed} | {cells} | {statistics.mean(ar[:3]):.3f} | {statistics.mean(ar):.3f} |"
+        line = f"| {seed} | {cells} | {bd:.3f} | {be:.3f} |"
         if wall:
             line += f" {s39.wall_min(h, run):.1f} |"
         print(line)
@@ -82,14 +69,15 @@ def reading(rows: list[list[float]], pass_at: float) -> str:
     return f"{passed} of {len(SEEDS)} AMD draws pass the corridor: **{word}**"
 
 
-def comb1_draws() -> dict[str, list[dict]]:
+def comb1_draws(s38) -> dict[str, list[dict]]:
     """Every committed Table II evaluation (`eval_sampled_50ep.json` beside a `config.yaml`) of a Comb1 model:
     trained on worlds that include a circle and no narrow channel, whatever the recipe, CPU or epochs, in the
     folders of sessions up to `LAST_SESSION`. Its corridor outcomes (fractions of robot-episodes), by method."""
     out = defaultdict(list)
     for ev in sorted(RESULTS.glob("**/eval_sampled_50ep.json")):
         cfg_path = ev.parent / "config.yaml"
-        if not (cfg_path.exists() and up_to_now(ev.relative_to(RESULTS).parts[0])):
+        session = s38.session_number(ev.relative_to(RESULTS).parts[0])
+        if not cfg_path.exists() or (session is not None and session > LAST_SESSION):
             continue
         cfg = yaml.safe_load(cfg_path.read_text())
         worlds = [Path(str(w["scenario"])).stem for w in cfg["scenarios"]]
@@ -102,7 +90,7 @@ def comb1_draws() -> dict[str, list[dict]]:
     return dict(sorted(out.items()))
 
 
-def corridor_survey(pass_at: float) -> None:
+def corridor_survey(s38, pass_at: float) -> None:
     print("\n## Beside the rule: how every committed Comb1 draw meets the corridor\n")
     print(
         "Means over the draws of each method (every recipe, CPU and session; fractions of robot-episodes);"
@@ -112,7 +100,7 @@ def corridor_survey(pass_at: float) -> None:
         f"| method | draws | Ar | passed (Ar >= {pass_at}) | robot contact | timeout | robot contact > 0.3 |"
     )
     print("|---|---|---|---|---|---|---|")
-    for method, rows in comb1_draws().items():
+    for method, rows in comb1_draws(s38).items():
         m = {k: statistics.mean(r[k] for r in rows) for k in ("Ar", "collision_robot", "timeout")}
         passed = sum(r["Ar"] >= pass_at for r in rows)
         hit = sum(r["collision_robot"] > 0.3 for r in rows)
@@ -124,7 +112,8 @@ def corridor_survey(pass_at: float) -> None:
 
 def main() -> None:
     s39 = load("session39-comb1-crowd16", "s39")
-    h = s39.load("session38-seed-pick", "s38").Helpers()
+    s38 = s39.load("session38-seed-pick", "s38")
+    h = s38.Helpers()
     amd = [HERE / f"angular-shipped_s{s}" for s in SEEDS]
     amd = [r for r in amd if (r / "eval_sampled_50ep.json").exists()]
     print("## The shipped config's angular map (crowd_walls12 + circle, 250 epochs), Table II's protocol")
@@ -134,7 +123,7 @@ def main() -> None:
     table(s39, h, "AMD EPYC under crowd_walls16 (session 39), shown beside", crowd16, wall=False)
     print("\n## The rule (rules.md)\n")
     print(reading(rows, s39.CORRIDOR_PASS))
-    corridor_survey(s39.CORRIDOR_PASS)
+    corridor_survey(s38, s39.CORRIDOR_PASS)
 
 
 if __name__ == "__main__":
