@@ -181,3 +181,32 @@ def test_encounter_probe_pairs_meet_at_the_crossing_and_goal_seek_collides_when_
     assert gaps[other].min() > world.max_range + 2 * world.radius
     r = probe.run("goal-seek", sampled=False, episodes=1)  # blind driving collides whenever both are on time
     assert r["by_angle"][180]["pair_collided"] == 1.0 and r["pair_collided"] > 0.5
+
+
+def test_oncoming_probe_sees_b_ahead_and_blind_goal_seek_does_not_answer_it():
+    import numpy as np
+
+    from lognav.sensing import BEAM_ANGLES
+
+    probe = load_script("oncoming_probe")
+    world, index = probe.probe_world()
+    ahead = int(np.abs(BEAM_ANGLES).argmin())
+    seen = []
+
+    def check(d):
+        for site in probe.SITES:
+            a, alone = index[(site, "with")], index[(site, "alone")]
+            # A's forward beam ends on B's near side (the corridor's far opening is beyond the 6 m range)
+            want = min(d[site] - world.radius, world.max_range)
+            assert abs(world.scans[a, ahead] - want) < 0.02, (site, d[site])
+            assert world.scans[alone, ahead] == world.max_range
+        seen.append(d["open"])
+
+    probe.drive(world, index, check)
+    steps = np.diff(seen)
+    np.testing.assert_allclose(steps, -2 * probe.SPEED * world.dt, atol=1e-6)  # head on at 1.2 m/s
+    assert seen[-1] < 0.6
+    r = probe.probe("goal-seek")  # ignores obstacles: the same command with B as alone
+    for site in probe.SITES:
+        assert r[site]["brake_distance"] is None and r[site]["mean_dw_1_3"] == 0.0
+        assert all(v["dv"] == 0.0 and v["dw"] == 0.0 for v in r[site]["at"].values())
