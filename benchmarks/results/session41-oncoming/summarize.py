@@ -5,7 +5,8 @@
 Reads `oncoming.json` (the probe's records: 32 committed Comb1 draws, whose best.pt files stay on the machine
 that trained them, and the 8 shipped models) and each policy's Table II evaluation (50 episodes, sampled):
 a draw's `eval_sampled_50ep.json` in its committed folder, a shipped model's rows in
-`results/table2/table2.json`. Prints the probe's numbers per method and how they rank against the corridor
+`shipped_table2.json` (copied from `results/table2/table2.json` in session 41, so a later re-ship does not
+change this summary). Prints the probe's numbers per method and how they rank against the corridor
 (Env. e) and the cross (Env. d), Spearman's rho over the Comb1 draws.
 """
 
@@ -18,7 +19,7 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE.parent
-TABLE2 = RESULTS.parents[1] / "results" / "table2" / "table2.json"
+TABLE2 = HERE / "shipped_table2.json"  # the shipped models' Table II rows, copied in session 41
 METHOD_ROW = {
     "logmap": "logarithmic map",
     "gridmap": "map-based",
