@@ -6,8 +6,9 @@ The paper's simulator (`DRL-Navigation/img_env`, its footnote 1) limits each rob
 |dv/dt| <= 2 m/s^2 and |dw/dt| <= 3 rad/s^2 (`speed_limiter_v` / `_w` in its `envs/cfg/circle.yaml`), so a
 0.1 s step changes v by at most 0.2 m/s and w by at most 0.3 rad/s. Our worlds apply each command at once.
 This script runs `lognav eval`'s episodes (seeds 0 .. episodes-1 per scenario, the same controller, torch on
-one thread as Table II) in worlds built with `World(accel_limits=(2.0, 3.0))` and prints Ar and Aav per
-scenario. `--check SCENARIO` also runs that scenario without limits, which must equal `lognav eval`.
+one thread as Table II; `lognav.eval.runner.evaluate`) in worlds built with `World(accel_limits=(2.0,
+3.0))` and prints Ar and Aav per scenario. `--check SCENARIO` also runs that scenario without limits, which
+must equal `lognav eval` on the same machine.
 """
 
 from __future__ import annotations
@@ -15,25 +16,18 @@ from __future__ import annotations
 import argparse
 import json
 
-from tqdm import tqdm
-
 from lognav.eval.controllers import make_controller
-from lognav.eval.metrics import aggregate
-from lognav.eval.runner import run_episode
-from lognav.sim import World
+from lognav.eval.runner import evaluate as run_eval
 
 ACCEL_LIMITS = (2.0, 3.0)  # img_env: m/s^2 for v, rad/s^2 for w
 SCENARIOS = ("circle1", "circle2", "cross", "corridor")
 
 
 def evaluate(policy: str, scenario: str, episodes: int, sampled: bool, limits) -> dict:
-    """`aggregate` metrics of `episodes` episodes of `policy` on `scenario` with `limits` (None: none)."""
+    """`lognav eval`'s metrics of `episodes` episodes of `policy` on `scenario` with `limits` (None: none)."""
     ctl = make_controller(policy, deterministic=not sampled, torch_threads=1)
-    world = World.from_scenario(scenario, seed=0, accel_limits=limits)
-    recs = [
-        run_episode(world, ctl, i)[0] for i in tqdm(range(episodes), desc=f"{policy} {scenario}", leave=False)
-    ]
-    return aggregate(recs)
+    options = {"accel_limits": limits} if limits is not None else None
+    return run_eval(ctl, scenario, episodes, keep_first_trails=False, world_options=options).metrics
 
 
 def main() -> None:

@@ -191,6 +191,24 @@ def test_same_seed_same_metrics_and_same_cases_for_every_controller():
     assert c.metrics["timeout"] == 1.0 and c.metrics["Aav"] == 0.0
 
 
+def test_world_options_reach_the_evaluation_worlds():
+    from lognav.eval.controllers import GoalSeekController
+
+    free = evaluate(GoalSeekController(), "cross", episodes=1, seed=5, progress=False)
+    limited = evaluate(
+        GoalSeekController(),
+        "cross",
+        episodes=1,
+        seed=5,
+        progress=False,
+        world_options={"accel_limits": (2.0, 3.0)},
+    )
+    np.testing.assert_array_equal(free.trails[0], limited.trails[0])  # the same starts
+    step = np.linalg.norm(limited.trails[1] - limited.trails[0], axis=1)
+    assert step.max() <= 0.2 * 0.1 + 1e-9  # v <= 2 m/s^2 x 0.1 s after the first step, from rest
+    assert np.linalg.norm(free.trails[1] - free.trails[0], axis=1).max() > 0.05
+
+
 def test_env_a_pooled_weights_the_halves_by_robot_episodes():
     halves = {
         "env_a_crowd": {"n_arrived": 9, "n_robot_episodes": 10, "Ar": 0.9},

@@ -93,17 +93,19 @@ def evaluate(
     progress: bool | None = True,
     keep_first_trails: bool = True,
     bar: tqdm | None = None,
+    world_options: dict | None = None,
 ) -> ScenarioResult:
     """Run `episodes` episodes (seeds `seed`, `seed + 1`, ...) of `controller` on `scenario`.
 
     `bar`: an outer tqdm bar to advance by one per episode (else one is made when `progress`).
+    `world_options`: extra `World` arguments, e.g. `{"accel_limits": (2.0, 3.0)}` (none: Table II's worlds).
     """
     import time
 
     if episodes < 1:
         raise ValueError(f"episodes must be >= 1, got {episodes}")
     t0 = time.perf_counter()
-    world = World.from_scenario(scenario, seed=seed)
+    world = World.from_scenario(scenario, seed=seed, **(world_options or {}))
     own_bar = None
     if bar is None and progress:
         own_bar = bar = tqdm(total=episodes, desc=f"{world.name} ({controller.name})", unit="ep", leave=False)
