@@ -14,14 +14,10 @@ import json
 import statistics
 from pathlib import Path
 
+from lognav.eval.paper import METHOD_LABELS
+
 HERE = Path(__file__).resolve().parent
 SCENARIOS = ("circle1", "circle2", "cross", "corridor")
-METHOD_ROW = {
-    "logmap": "logarithmic map",
-    "gridmap": "map-based",
-    "sensor": "sensor-level",
-    "angular": "angular map",
-}
 
 
 def main() -> None:
@@ -39,7 +35,7 @@ def main() -> None:
     moves, checks = {}, []
     for policy, res in runs.items():
         method = Path(policy).stem.split("-")[0]
-        ref = {r["scenario"]: r for r in table2 if r["method"] == METHOD_ROW[method]}
+        ref = {r["scenario"]: r for r in table2 if r["method"] == METHOD_LABELS[method]}
         check = res["corridor (no limits)"]
         checks.append(
             f"| {Path(policy).stem} | {check['Ar']:.3f} / {check['Aav']:.4f} "

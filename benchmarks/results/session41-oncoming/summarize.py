@@ -17,15 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
+from lognav.eval.paper import METHOD_LABELS
+
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE.parent
 TABLE2 = HERE / "shipped_table2.json"  # the shipped models' Table II rows, copied in session 41
-METHOD_ROW = {
-    "logmap": "logarithmic map",
-    "gridmap": "map-based",
-    "sensor": "sensor-level",
-    "angular": "angular map",
-}
 FEATURES = {
     "corridor dw at 2 m": ("corridor", "2"),
     "corridor dw at 1 m": ("corridor", "1"),
@@ -53,7 +49,7 @@ def outcomes(policy: str) -> dict | None:
         if "comb2" in policy:
             return None
         rows = json.loads(TABLE2.read_text())["rows"]
-        row = {r["scenario"]: r for r in rows if r["method"] == METHOD_ROW[method_of(policy)]}
+        row = {r["scenario"]: r for r in rows if r["method"] == METHOD_LABELS[method_of(policy)]}
     else:
         row = json.loads((RESULTS / policy / "eval_sampled_50ep.json").read_text())
     out = {s: row[s]["Ar"] for s in ("circle1", "circle2", "cross", "corridor")}
