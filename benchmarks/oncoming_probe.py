@@ -70,17 +70,18 @@ def probe_world() -> tuple[World, dict[tuple[str, str], int]]:
 
 
 def drive(world: World, index: dict, on_step) -> None:
-    """Reset `world` and drive every robot straight at SPEED, calling `on_step(d)` before each step with
-    `{site: centre distance A-B}`, until a pair comes within STOP_AT or the episode ends."""
-    world.reset(0)
+    """Drive every robot of a fresh `world` (`probe_world`) straight at SPEED, calling `on_step(d)` before each
+    step with `{site: centre distance A-B}`, until a pair comes within STOP_AT or the episode ends."""
     forced = np.tile([SPEED, 0.0], (world.n, 1))
+    a = np.array([index[(s, "with")] for s in SITES])  # A of each site; B is a + 1
     while True:
-        d = {
-            s: float(
-                np.linalg.norm(world.poses[index[(s, "with")], :2] - world.poses[index[(s, "with")] + 1, :2])
+        d = dict(
+            zip(
+                SITES,
+                np.linalg.norm(world.poses[a, :2] - world.poses[a + 1, :2], axis=1).tolist(),
+                strict=True,
             )
-            for s in SITES
-        }
+        )
         if min(d.values()) < STOP_AT or world.done:
             return
         on_step(d)
@@ -93,12 +94,9 @@ def probe(policy: str, traces: bool = False) -> dict:
     ctl = make_controller(policy, deterministic=True)
     world, index = probe_world()
     trace = {site: {"d": [], "v_with": [], "w_with": [], "v_alone": [], "w_alone": []} for site in SITES}
-    first = [True]
+    ctl.reset(world)
 
     def record(d: dict) -> None:
-        if first[0]:
-            ctl.reset(world)
-            first[0] = False
         act = ctl.act(world)  # (N, 2) the policy's mean (v, w); the robots are driven straight
         for site in SITES:
             a, alone = index[(site, "with")], index[(site, "alone")]
