@@ -287,6 +287,44 @@ def test_controller_matches_the_torch_policy_and_handles_bad_readings(logmap_exp
         ctl.act(r, -math.pi, 2 * math.pi / 720, 8.0, (np.nan, 1.0))
 
 
+def test_goal_frames_travel_from_checkpoint_to_onnx_and_controller(tmp_path, scene_world):
+    """A policy with 3 stacked goal vectors (session 42 trial): the checkpoint, the export, the ONNX
+    metadata and the controller's history agree with the simulator's ObservationBuilder step for step."""
+    from lognav.policy import load_policy
+    from lognav.policy.checkpoint import build_model
+
+    torch.manual_seed(1)
+    model = ActorCritic("logmap", ENCODERS["logmap"].frame_shape, 3, goal_frames=3).eval()
+    torch.nn.init.normal_(model.actor.head.weight, 0.0, 0.5)
+    rec = model_record(model)
+    assert rec["goal_frames"] == 3 and build_model(rec).goal_frames == 3
+    old = {k: v for k, v in rec.items() if k != "goal_frames"}  # a checkpoint from before session 42
+    with pytest.raises(RuntimeError, match="size mismatch"):
+        build_model(old)  # read as goal_frames 1: fc2 takes 512 + 3 inputs, these weights 512 + 9
+    ckpt = atomic_torch_save(rec, tmp_path / "g3.pt")
+    r = export_onnx(ckpt, tmp_path / "g3.onnx")
+    assert r["max_abs_diff_command"] <= TOLERANCE
+    pol = load_onnx_policy(tmp_path / "g3.onnx")
+    assert pol.goal_frames == 3 and pol.metadata["goal_frames"] == 3
+    ref, ctl = load_policy(ckpt), Controller(pol)
+    builder = ObservationBuilder("logmap", 1, 3, goal_frames=3)
+    w = scene_world
+    for t in range(5):
+        obs = builder.reset(w.scans, w.poses, w.goals) if t == 0 else builder(w.scans, w.poses, w.goals)
+        assert obs["goal"].shape == (1, 9)
+        got = ctl.act(w.scans[0], -math.pi / 2, STEP, 6.0, goal_features(w.poses, w.goals)[0, :2])
+        np.testing.assert_allclose(ctl.last_goal, obs["goal"][0], atol=1e-6)
+        assert np.abs(np.array(got) - ref.act(obs)[0]).max() <= TOLERANCE
+        w.step(np.array([got]))
+
+
+def test_a_one_goal_export_carries_no_goal_frames_key(logmap_export):
+    """Exports of goal_frames 1 (every shipped model) are what they were before the option existed."""
+    _, _, path, _ = logmap_export
+    pol = load_onnx_policy(path)
+    assert "goal_frames" not in pol.metadata and pol.goal_frames == 1
+
+
 def test_controller_history_and_goal_stop(logmap_export):
     _, _, path, _ = logmap_export
     ctl = Controller(path)

@@ -557,6 +557,28 @@ def test_observation_builder_passes_the_stride_and_rejects_a_bad_one():
         FrameStack(3, stride=0)
 
 
+def test_observation_builder_stacks_goal_vectors_oldest_first_and_resets_them():
+    """goal_frames 3 (the paper's code): the goal input is the last three goal vectors (stride apart),
+    each in the robot's frame of its own step; a reset robot starts with its current vector repeated."""
+    b1 = ObservationBuilder("angular", 2, 3)
+    b3 = ObservationBuilder("angular", 2, 3, frame_stride=2, goal_frames=3)
+    assert b3.observation_space["goal"].shape == (9,) and b1.observation_space["goal"].shape == (3,)
+    scans, goals = np.full((2, 960), 6.0), np.array([[5.0, 0.0], [0.0, 5.0]])
+    poses = [np.array([[x, 0.0, 0.1 * x], [0.0, x, 0.0]]) for x in range(6)]
+    o1, o3 = b1.reset(scans, poses[0], goals), b3.reset(scans, poses[0], goals)
+    assert o1["goal"].shape == (2, 3) and o3["goal"].shape == (2, 9)
+    np.testing.assert_array_equal(o3["goal"], np.tile(o1["goal"], 3))
+    for t in range(1, 5):
+        reset = np.array([False, t == 4])
+        o1, o3 = b1(scans, poses[t], goals, reset), b3(scans, poses[t], goals, reset)
+    want = np.concatenate([goal_features(poses[t], goals) for t in (0, 2, 4)], axis=1)  # stride 2
+    np.testing.assert_array_equal(o3["goal"][0], want[0])
+    np.testing.assert_array_equal(o3["goal"][1], np.tile(o1["goal"][1], 3))  # robot 1 was reset at step 4
+    np.testing.assert_array_equal(o3["goal"][:, -3:], o1["goal"])  # the current vector is last
+    with pytest.raises(ValueError, match="goal_frames"):
+        ObservationBuilder("angular", 1, 3, goal_frames=0)
+
+
 def test_goal_features_known_cases():
     poses = np.array([[0.0, 0.0, 0.0], [1.0, 1.0, np.pi / 2], [2.0, 0.0, np.pi], [0.0, 0.0, -np.pi / 2]])
     goals = np.array([[2.0, 0.0], [1.0, 3.0], [0.0, 0.0], [1.0, 0.0]])

@@ -192,6 +192,31 @@ def test_frame_stride_reaches_the_workers_the_demonstrations_and_the_checkpoint(
     assert tiny().frame_stride == 1  # off by default: the paper's consecutive frames
 
 
+def test_goal_frames_reach_the_workers_the_demonstrations_and_the_checkpoint(tmp_path, monkeypatch):
+    import lognav.train.imitation as imitation
+    from lognav.train.rollout import RolloutWorker
+
+    shapes = []
+    real = imitation.collect_demonstrations
+
+    def recording(*args, **kw):
+        out = real(*args, **kw)
+        shapes.append(out["goal"].shape[1])
+        return out
+
+    monkeypatch.setattr(imitation, "collect_demonstrations", recording)
+    cfg = tiny(epochs=1, goal_frames=3, pretrain={"samples": 64, "epochs": 1})
+    Trainer(cfg, tmp_path).train(progress=False)
+    assert shapes == [9]  # ORCA's demonstrations carry the stacked goal, as training does
+    pol = load_policy(tmp_path / "best.pt")
+    assert (
+        pol.goal_frames == 3 and pol.model.actor.fc2[0].in_features == pol.model.actor.fc1[0].out_features + 9
+    )
+    w = RolloutWorker(cfg.model_dump(), 0, ["cross"], seed=0)
+    assert w.obs[0]["goal"].shape == (w.worlds[0].n, 9)
+    assert tiny().goal_frames == 1  # off by default: every shipped model sees the current goal only
+
+
 def test_robot_margin_reaches_only_the_training_worlds(tmp_path, monkeypatch):
     import lognav.eval.runner as runner
     from lognav.train.rollout import RolloutWorker

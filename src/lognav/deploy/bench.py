@@ -73,8 +73,7 @@ def bench_deploy(json: bool = False, policy: str | None = None, iters: int = 200
                 ctl.act(r, amin, inc, rmax, goal)
             t_act, t_res, t_enc, t_net = [], [], [], []
             pc = time.perf_counter
-            frames = ctl.last_frames[None]
-            g = np.array([[3.0, 1.0, math.atan2(1.0, 3.0)]], np.float32)
+            frames, g = ctl.last_frames[None], ctl.last_goal[None]
             for i in range(iters):
                 r, amin, inc, rmax = scans[i % 16]
                 t0 = pc()
@@ -82,7 +81,7 @@ def bench_deploy(json: bool = False, policy: str | None = None, iters: int = 200
                 t1 = pc()
                 s = resample(r, amin, inc, rmax)
                 t2 = pc()
-                ctl._push(s)
+                ctl._push(s, goal)
                 t3 = pc()
                 ctl.policy.run(frames, g)
                 t4 = pc()

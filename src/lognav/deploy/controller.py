@@ -7,13 +7,13 @@
     v, w = ctl.act(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_max,
                    (goal_x, goal_y), range_min=scan.range_min)   # goal in the robot frame, metres
 
-`act` resamples the scan to the policy's 180 degrees / 960 beams / 6 m (`lognav.deploy.scan`: any field
-of view, beam count and sweep direction; inf / NaN / 0 readings), encodes it with the policy's method,
-pushes it on the frame history (``n_frames``, 3, ``frame_stride`` calls apart, so `act` must be called once
-per control period ``dt``; after `reset` the first frame fills the history, as at an episode start in
-training), and returns the command within [0, v_max] x [-w_max, w_max]. Within
-``goal_tolerance`` (0.3 m, the training value, from the policy's metadata) of the goal it returns
-(0, 0) - the robot has arrived - and keeps returning (0, 0) until `reset` (latched: a robot that
+`act` resamples the scan to the policy's 180 degrees / 960 beams / 6 m (`lognav.deploy.scan`: any field of
+view, beam count and sweep direction; inf / NaN / 0 readings), encodes it with the policy's method, pushes it
+on the frame history (``n_frames``, 3, ``frame_stride`` calls apart, so `act` must be called once per control
+period ``dt``; after `reset` the first frame fills the history, as at an episode start in training; a policy
+with ``goal_frames`` > 1 stacks its goal vectors the same way), and returns the command within [0, v_max] x
+[-w_max, w_max]. Within ``goal_tolerance`` (0.3 m, the training value, from the policy's metadata) of the goal
+it returns (0, 0) - the robot has arrived - and keeps returning (0, 0) until `reset` (latched: a robot that
 drifts 1 cm out of the circle does not start again).
 
 Call `act` once per control period of the policy's training (``dt`` = 0.1 s, metadata): the history
@@ -107,7 +107,8 @@ class Controller(ScanController):
 
     ``threads``: ONNX Runtime threads (1, one core). ``goal_tolerance``: arrival radius (default: the
     policy's metadata, 0.3 m). Attributes after `act`: ``last_scan`` (the resampled ``(960,)`` scan),
-    ``last_frames`` (the ``(n_frames, *frame_shape)`` history fed to the network), ``arrived``.
+    ``last_frames`` (the ``(n_frames, *frame_shape)`` history fed to the network), ``last_goal`` (the
+    ``(3 * goal_frames,)`` goal input fed with it), ``arrived``.
     """
 
     def __init__(self, path, goal_tolerance: float | None = None, threads: int = 1):
@@ -129,33 +130,35 @@ class Controller(ScanController):
         self.n_frames = pol.n_frames
         self.v_max, self.w_max, self.dt = pol.v_max, pol.w_max, pol.dt
         self.frame_stride = pol.frame_stride
+        self.goal_frames = pol.goal_frames
         self._stack = FrameStack(pol.n_frames, stride=pol.frame_stride)
+        self._goal_stack = FrameStack(pol.goal_frames, stride=pol.frame_stride)
         self._fresh = True
-        self._goal = np.zeros((1, 3), np.float32)
         self.last_frames: np.ndarray | None = None
+        self.last_goal: np.ndarray | None = None
 
     def reset(self) -> None:
         super().reset()
         self._fresh = True
 
-    def _push(self, scan: np.ndarray) -> np.ndarray:
+    def _push(self, scan: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Push one step: frames ``(1, n_frames, *frame_shape)`` and goal ``(1, 3 * goal_frames)``."""
         frame = self.encoder.encode(scan[None, :])
+        g = np.array([[goal[0], goal[1], math.atan2(goal[1], goal[0])]], np.float32)
         if self._fresh:
             self._fresh = False
-            frames = self._stack.reset(frame)
+            frames, goals = self._stack.reset(frame), self._goal_stack.reset(g)
         else:
-            frames = self._stack.push(frame)
-        self.last_frames = frames[0]
-        return frames
+            frames, goals = self._stack.push(frame), self._goal_stack.push(g)
+        self.last_frames, self.last_goal = frames[0], goals[0].reshape(-1)
+        return frames, goals.reshape(1, -1)
 
     def _observe(self, scan, goal) -> None:
-        self._push(scan)
+        self._push(scan, goal)
 
     def _command(self, scan, goal):
-        frames = self._push(scan)
-        g = self._goal
-        g[0, 0], g[0, 1], g[0, 2] = goal[0], goal[1], math.atan2(goal[1], goal[0])
-        v, w = self.policy.run(frames, g)[0]
+        frames, goals = self._push(scan, goal)
+        v, w = self.policy.run(frames, goals)[0]
         return float(v), float(w)
 
 

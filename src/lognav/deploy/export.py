@@ -113,12 +113,18 @@ def _metadata(model, source: str, extra: dict | None) -> dict[str, str]:
         "inputs": "(B, 3) float32: x ahead (m), y left (m) of the goal in the robot frame, atan2(y, x) (rad)",
         "scale_in_graph": "x / 5, y / 5, bearing / pi (applied inside the network)",
     }
+    if model.goal_frames > 1:  # absent from the metadata when 1 (every shipped model), so those exports stay
+        goal["inputs"] = (
+            f"(B, {3 * model.goal_frames}) float32: {model.goal_frames} stacked (x ahead m, y left m, "
+            "atan2(y, x) rad) of the goal in the robot frame of their step, frame_stride steps apart, oldest first"
+        )
     meta = {
         "lognav_format": FORMAT,
         "method": model.method,
         "frame_shape": json.dumps([int(s) for s in model.frame_shape]),
         "n_frames": str(int(model.n_frames)),
         "frame_stride": str(int(model.frame_stride)),
+        **({"goal_frames": str(int(model.goal_frames))} if model.goal_frames > 1 else {}),
         "channels": json.dumps([int(c) for c in model.channels]),
         "encoder": json.dumps(encoder),
         "action": json.dumps(action),
@@ -167,7 +173,7 @@ def export_onnx(policy, out: str | Path, *, verify: bool = True, seed: int = 0) 
     out.parent.mkdir(parents=True, exist_ok=True)
     head = _wrapper(model)
     frames = torch.zeros((1, model.n_frames, *model.frame_shape), dtype=torch.float32)
-    goal = torch.zeros((1, 3), dtype=torch.float32)
+    goal = torch.zeros((1, 3 * model.goal_frames), dtype=torch.float32)
     buf = io.BytesIO()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the TorchScript exporter's deprecation notice
@@ -186,7 +192,7 @@ def export_onnx(policy, out: str | Path, *, verify: bool = True, seed: int = 0) 
     proto.producer_name = "lognav"
     proto.doc_string = (
         f"lognav {model.method} policy: frames (B, {model.n_frames}, "
-        f"{', '.join(map(str, model.frame_shape))}) + goal (B, 3) -> command (B, 2) = (v, w)"
+        f"{', '.join(map(str, model.frame_shape))}) + goal (B, {3 * model.goal_frames}) -> command (B, 2) = (v, w)"
     )
     del proto.metadata_props[:]
     for k, v in _metadata(model, source, extra).items():
@@ -227,9 +233,9 @@ def random_observations(model, batch: int, rng: np.random.Generator) -> tuple[np
         frames = rng.choice(np.array([0.0, 0.5, 1.0], np.float32), size=shape)
     else:
         frames = rng.random(shape, dtype=np.float32)
-    xy = rng.uniform(-8.0, 8.0, (batch, 2))
+    xy = rng.uniform(-8.0, 8.0, (batch * model.goal_frames, 2))
     goal = np.column_stack([xy, np.arctan2(xy[:, 1], xy[:, 0])]).astype(np.float32)
-    return frames.astype(np.float32), goal
+    return frames.astype(np.float32), goal.reshape(batch, 3 * model.goal_frames)
 
 
 def verify_onnx(model, path: str | Path, seed: int = 0, batches=(1, 16)) -> dict:

@@ -28,6 +28,7 @@ METADATA_KEYS = (
     "frame_shape",  # JSON list, one frame's shape, e.g. [48, 48]
     "n_frames",  # frames stacked (3), oldest first
     "frame_stride",  # control steps between stacked frames (1: consecutive; absent before session 8)
+    "goal_frames",  # goal vectors stacked in the goal input (present only when > 1; absent: 1)
     "channels",  # JSON list, conv widths of the map networks
     "encoder",  # JSON: lidar convention and encoder parameters (beams, bearings, max range, rings...)
     "action",  # JSON: v_max, w_max, the mapping, the output names
@@ -96,6 +97,7 @@ class OnnxPolicy:
         self.frame_shape: tuple[int, ...] = tuple(m["frame_shape"])
         self.n_frames: int = int(m["n_frames"])
         self.frame_stride: int = int(m.get("frame_stride", 1))  # exports before session 8: consecutive
+        self.goal_frames: int = int(m.get("goal_frames", 1))  # goal input (B, 3 * goal_frames)
         self.v_max = float(m["action"]["v_max"])
         self.w_max = float(m["action"]["w_max"])
         self.dt = float(m.get("dt", 0.1))
@@ -113,11 +115,18 @@ class OnnxPolicy:
                 f"{p}: input frames has shape {shape}, metadata says (B, {self.n_frames}, "
                 f"{', '.join(map(str, self.frame_shape))})"
             )
+        gshape = self.session.get_inputs()[1].shape
+        if list(gshape[1:]) != [3 * self.goal_frames]:
+            raise PolicyFileError(
+                f"{p}: input goal has shape {gshape}, metadata says (B, {3 * self.goal_frames}) "
+                f"({self.goal_frames} stacked goal vectors)"
+            )
         self._out = ["command"]
         self._out_raw = ["command", "raw_mean"] if "raw_mean" in names_out else ["command"]
 
     def run(self, frames: np.ndarray, goal: np.ndarray) -> np.ndarray:
-        """``(B, n_frames, *frame_shape)`` float32 frames and ``(B, 3)`` goal -> ``(B, 2)`` (v, w)."""
+        """``(B, n_frames, *frame_shape)`` float32 frames and ``(B, 3 * goal_frames)`` goal -> ``(B, 2)``
+        (v, w)."""
         return self.session.run(
             self._out,
             {
@@ -175,8 +184,9 @@ def _parse_metadata(meta: dict[str, str]) -> dict:
     out["method"] = str(out["method"])
     out["frame_shape"] = [int(x) for x in out["frame_shape"]]
     out["n_frames"] = int(out["n_frames"])
-    if int(out.get("frame_stride", 1)) < 1:
-        raise ValueError(f"frame_stride must be >= 1, got {out['frame_stride']}")
+    for key in ("frame_stride", "goal_frames"):
+        if int(out.get(key, 1)) < 1:
+            raise ValueError(f"{key} must be >= 1, got {out[key]}")
     for k in ("v_max", "w_max"):
         if not math.isfinite(float(out["action"][k])):
             raise ValueError(f"action.{k} is not finite")

@@ -3,7 +3,8 @@
 Observation per agent (method "scan", until an encoder is chosen): {"scan": (960,) float32 metres,
 "goal": (3,) float32 goal x, y in the robot frame (m) and its bearing (rad)}. With `method=` one of the
 encoder names of `lognav.sensing` (logmap, gridmap, sensor, angular), the observation is that encoder's
-stacked frames (`n_frames`, `frame_stride` steps apart) plus the goal features. Reward: `paper_reward`.
+stacked frames (`n_frames`, `frame_stride` steps apart) plus the goal features (`goal_frames` of them
+stacked the same way, `(3 * goal_frames,)`). Reward: `paper_reward`.
 Arrival and collision are terminations; the scenario's time limit is a truncation.
 `infos[agent]["outcome"]` is "arrived", "collided" (with "collision_kind": static / robot / pedestrian) or
 "timeout" on the agent's last step.
@@ -33,6 +34,7 @@ class LogNavParallelEnv(ParallelEnv):
         method: str = "scan",
         n_frames: int = 3,
         frame_stride: int = 1,
+        goal_frames: int = 1,
         render_mode: str | None = None,
         **world_kwargs,
     ):
@@ -53,8 +55,8 @@ class LogNavParallelEnv(ParallelEnv):
         else:
             if method not in ENCODERS:
                 raise ValueError(f"unknown method '{method}': choose 'scan' or one of {sorted(ENCODERS)}")
-            self._builder = ObservationBuilder(method, self.world.n, n_frames, frame_stride)
-            self._obs_space = ENCODERS[method].observation_space(n_frames)
+            self._builder = ObservationBuilder(method, self.world.n, n_frames, frame_stride, goal_frames)
+            self._obs_space = self._builder.observation_space
         self._act_space = spaces.Box(
             np.array([0.0, -W_MAX], np.float32), np.array([V_MAX, W_MAX], np.float32)
         )

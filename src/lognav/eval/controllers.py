@@ -82,6 +82,7 @@ class LearnedController:
                 world.n,
                 int(self.policy.n_frames),
                 int(self.policy.frame_stride),
+                int(getattr(self.policy, "goal_frames", 1)),
             )
         self._fresh = True
         if not self.deterministic and world.episode_seed is not None:
@@ -106,7 +107,7 @@ class LearnedController:
             braking = {}
             if world.accel_limits is not None:  # a base that cannot stop at once: check as it will run
                 braking = {"velocity": world.velocities, "accel": world.accel_limits}
-            a = guard_commands(world.scans, a, goals=obs["goal"][:, :2], **braking)
+            a = guard_commands(world.scans, a, goals=obs["goal"][:, -3:-1], **braking)
         return a
 
 

@@ -44,6 +44,7 @@ def model_record(model: ActorCritic) -> dict:
         "frame_shape": list(model.frame_shape),
         "n_frames": model.n_frames,
         "frame_stride": model.frame_stride,
+        "goal_frames": model.goal_frames,
         "channels": list(model.channels),
         "mean_squash": model.mean_squash,
         "std_mode": model.std_mode,
@@ -53,8 +54,9 @@ def model_record(model: ActorCritic) -> dict:
 
 def architecture(record: dict) -> dict:
     """The `ActorCritic` keyword arguments of a checkpoint record (method, frame_shape, n_frames, channels,
-    frame_stride, mean_squash, std_mode; checkpoints before session 8 have no frame_stride: 1, before session
-    27 no mean_squash: "none", before session 37 no std_mode: "parameter")."""
+    frame_stride, mean_squash, std_mode, goal_frames; checkpoints before session 8 have no frame_stride: 1,
+    before session 27 no mean_squash: "none", before session 37 no std_mode: "parameter", before session 42
+    no goal_frames: 1)."""
     return {
         "method": record["method"],
         "frame_shape": tuple(record["frame_shape"]),
@@ -63,6 +65,7 @@ def architecture(record: dict) -> dict:
         "frame_stride": int(record.get("frame_stride", 1)),
         "mean_squash": str(record.get("mean_squash", "none")),
         "std_mode": str(record.get("std_mode", "parameter")),
+        "goal_frames": int(record.get("goal_frames", 1)),
     }
 
 
@@ -108,8 +111,9 @@ def read_checkpoint(path: str | Path) -> dict:
 class Policy:
     """A trained policy for inference: `act(obs) -> (N, 2)` float32 (v, w) commands within the limits.
 
-    obs: `{"frames": (N, n_frames, *frame_shape) float32, "goal": (N, 3) float32}` as built by
-    `lognav.sensing.ObservationBuilder(policy.method, N, policy.n_frames, policy.frame_stride)`.
+    obs: `{"frames": (N, n_frames, *frame_shape) float32, "goal": (N, 3 * goal_frames) float32}` as built by
+    `lognav.sensing.ObservationBuilder(policy.method, N, policy.n_frames, policy.frame_stride,
+    policy.goal_frames)`.
     """
 
     def __init__(self, model: ActorCritic, source: str = ""):
@@ -117,6 +121,7 @@ class Policy:
         self.method = model.method
         self.n_frames = model.n_frames
         self.frame_stride = model.frame_stride
+        self.goal_frames = model.goal_frames
         self.frame_shape = model.frame_shape
         self.source = source
 

@@ -8,7 +8,9 @@ in channels_last order at run time (same numbers, faster CPU kernels). Channel w
 (16, 32, 64) is the default (about 4x cheaper on CPU than (32, 64, 128), DESIGN section 6).
 Range methods (sensor: `(B, 3, 960)`, angular: `(B, 3, 48)`): Fan et al.'s trunk, Conv1d(32, k5, s2) ->
 Conv1d(32, k3, s2) -> FC 256 -> concatenate goal -> FC 128 -> head.
-The goal features (x, y in m, bearing in rad) are scaled by `GOAL_SCALE` before the concatenation.
+The goal features (x, y in m, bearing in rad) are scaled by `GOAL_SCALE` before the concatenation;
+`goal_frames` > 1 (session 42 trial; the paper's code stacks the goal over its 3 frames) widens that input
+to `(B, 3 * goal_frames)`, oldest first, each triple scaled alike.
 `std_mode="state"` (session 37 trial) makes the log-std depend on the state: the standalone parameter plus
 a linear map (no bias, zero at the start) of the actor's last hidden layer, read detached so the log-std's
 gradient does not reach the actor's trunk, clamped to `LOG_STD_BOUNDS`. At the start it is the shipped
@@ -34,6 +36,11 @@ METHODS = MAP_METHODS + RANGE_METHODS
 GOAL_SCALE = torch.tensor([1 / 5.0, 1 / 5.0, 1 / 3.14159265])
 
 
+def _scaled_goal(goal: torch.Tensor) -> torch.Tensor:
+    """`(B, 3 * k)` goal features (k stacked triples) times `GOAL_SCALE`, triple by triple."""
+    return goal * GOAL_SCALE.to(goal.device).repeat(goal.shape[1] // 3)
+
+
 def _conv_out(size: int, layers: int) -> int:
     for _ in range(layers):
         size = (size - 2) // 2  # conv k3 s1 (no padding) then 2x2 max-pool
@@ -54,7 +61,7 @@ class _Trunk(nn.Module):
 
 
 class MapNet(_Trunk):
-    """Conv trunk on `(B, k, 48, 48)` maps + goal `(B, 3)` -> `(B, out_dim)`."""
+    """Conv trunk on `(B, k, 48, 48)` maps + goal `(B, goal_dim)` -> `(B, out_dim)`."""
 
     def __init__(
         self,
@@ -64,6 +71,7 @@ class MapNet(_Trunk):
         channels=(16, 32, 64),
         hidden: int = 512,
         out_tanh: bool = False,
+        goal_dim: int = 3,
     ):
         super().__init__()
         self.out_tanh = bool(out_tanh)  # tanh on the head's output (no weights)
@@ -75,21 +83,27 @@ class MapNet(_Trunk):
         self.conv = nn.Sequential(*layers, nn.Flatten())
         flat = c_in * _conv_out(size, len(channels)) ** 2
         self.fc1 = nn.Sequential(nn.Linear(flat, hidden), nn.ReLU())
-        self.fc2 = nn.Sequential(nn.Linear(hidden + 3, hidden), nn.ReLU())
+        self.fc2 = nn.Sequential(nn.Linear(hidden + goal_dim, hidden), nn.ReLU())
         self.head = nn.Linear(hidden, out_dim)
 
     def features(self, frames: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
         """`(B, hidden)`: the last hidden layer, the head's input."""
         # channels_last: the conv and pool kernels run 2x faster on CPU (measured, DESIGN section 7)
         h = self.fc1(self.conv(frames.contiguous(memory_format=torch.channels_last)))
-        return self.fc2(torch.cat([h, goal * GOAL_SCALE.to(goal.device)], dim=1))
+        return self.fc2(torch.cat([h, _scaled_goal(goal)], dim=1))
 
 
 class RangeNet(_Trunk):
-    """1D conv trunk on `(B, k, L)` ranges + goal `(B, 3)` -> `(B, out_dim)` (Fan et al. 2020)."""
+    """1D conv trunk on `(B, k, L)` ranges + goal `(B, goal_dim)` -> `(B, out_dim)` (Fan et al. 2020)."""
 
     def __init__(
-        self, out_dim: int, n_frames: int = 3, length: int = 960, hidden=(256, 128), out_tanh: bool = False
+        self,
+        out_dim: int,
+        n_frames: int = 3,
+        length: int = 960,
+        hidden=(256, 128),
+        out_tanh: bool = False,
+        goal_dim: int = 3,
     ):
         super().__init__()
         self.out_tanh = bool(out_tanh)  # tanh on the head's output (no weights)
@@ -99,22 +113,30 @@ class RangeNet(_Trunk):
         with torch.no_grad():
             flat = self.conv(torch.zeros(1, n_frames, length)).shape[1]
         self.fc1 = nn.Sequential(nn.Linear(flat, hidden[0]), nn.ReLU())
-        self.fc2 = nn.Sequential(nn.Linear(hidden[0] + 3, hidden[1]), nn.ReLU())
+        self.fc2 = nn.Sequential(nn.Linear(hidden[0] + goal_dim, hidden[1]), nn.ReLU())
         self.head = nn.Linear(hidden[1], out_dim)
 
     def features(self, frames: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
         """`(B, hidden[1])`: the last hidden layer, the head's input."""
         h = self.fc1(self.conv(frames))
-        return self.fc2(torch.cat([h, goal * GOAL_SCALE.to(goal.device)], dim=1))
+        return self.fc2(torch.cat([h, _scaled_goal(goal)], dim=1))
 
 
 def make_net(
-    method: str, out_dim: int, frame_shape: tuple[int, ...], n_frames: int, channels, out_tanh: bool = False
+    method: str,
+    out_dim: int,
+    frame_shape: tuple[int, ...],
+    n_frames: int,
+    channels,
+    out_tanh: bool = False,
+    goal_dim: int = 3,
 ) -> nn.Module:
     if method in MAP_METHODS:
-        return MapNet(out_dim, n_frames, frame_shape[-1], tuple(channels), out_tanh=out_tanh)
+        return MapNet(
+            out_dim, n_frames, frame_shape[-1], tuple(channels), out_tanh=out_tanh, goal_dim=goal_dim
+        )
     if method in RANGE_METHODS:
-        return RangeNet(out_dim, n_frames, frame_shape[-1], out_tanh=out_tanh)
+        return RangeNet(out_dim, n_frames, frame_shape[-1], out_tanh=out_tanh, goal_dim=goal_dim)
     raise ValueError(f"unknown method '{method}': choose one of {', '.join(METHODS)}")
 
 
@@ -126,6 +148,7 @@ class ActorCritic(nn.Module):
     stores, so the ratio is exact whatever the mapping does. `mean_squash="tanh"` bounds that mean to
     (-1, 1)^2 (module docstring); the default "none" leaves it unbounded. `std_mode="state"` adds the
     per-state log-std term (module docstring); "parameter" (the default, every shipped model) has none.
+    `goal_frames`: goal triples stacked in the goal input (1, the default: the current goal only).
     """
 
     def __init__(
@@ -138,8 +161,11 @@ class ActorCritic(nn.Module):
         frame_stride: int = 1,
         mean_squash: str = "none",
         std_mode: str = "parameter",
+        goal_frames: int = 1,
     ):
         super().__init__()
+        if int(goal_frames) < 1:
+            raise ValueError(f"goal_frames must be >= 1, got {goal_frames}")
         if mean_squash not in MEAN_SQUASHES:
             raise ValueError(f"unknown mean_squash '{mean_squash}': choose one of {', '.join(MEAN_SQUASHES)}")
         if std_mode not in STD_MODES:
@@ -151,8 +177,12 @@ class ActorCritic(nn.Module):
         self.n_frames = n_frames
         self.frame_stride = int(frame_stride)  # steps between the stacked frames (not a weight)
         self.channels = tuple(channels)
-        self.actor = make_net(method, 2, self.frame_shape, n_frames, channels, out_tanh=mean_squash == "tanh")
-        self.critic = make_net(method, 1, self.frame_shape, n_frames, channels)
+        self.goal_frames = int(goal_frames)  # stacked goal triples: the goal input is (B, 3 * goal_frames)
+        goal_dim = 3 * self.goal_frames
+        self.actor = make_net(
+            method, 2, self.frame_shape, n_frames, channels, out_tanh=mean_squash == "tanh", goal_dim=goal_dim
+        )
+        self.critic = make_net(method, 1, self.frame_shape, n_frames, channels, goal_dim=goal_dim)
         self.log_std = nn.Parameter(torch.full((2,), float(log_std_init)))
         nn.init.orthogonal_(self.actor.head.weight, 0.01)
         nn.init.zeros_(self.actor.head.bias)

@@ -50,13 +50,14 @@ class Encoder:
         """Whether buffers keep this encoder's frames as uint8 codes (else as floats)."""
         return self.encode_codes is not None
 
-    def observation_space(self, n_frames: int = N_FRAMES) -> spaces.Dict:
+    def observation_space(self, n_frames: int = N_FRAMES, goal_frames: int = 1) -> spaces.Dict:
         """One robot's observation space: ``frames`` Box [0, 1] ``(n_frames, *frame_shape)`` float32 and
-        ``goal`` Box ``(3,)`` float32 (goal x, y in metres in the robot frame and its bearing in rad)."""
+        ``goal`` Box ``(3 * goal_frames,)`` float32 (goal x, y in metres in the robot frame and its bearing
+        in rad; stacked oldest first when ``goal_frames`` > 1)."""
         return spaces.Dict(
             {
                 "frames": spaces.Box(0.0, 1.0, (n_frames, *self.frame_shape), np.float32),
-                "goal": spaces.Box(-np.inf, np.inf, (3,), np.float32),
+                "goal": spaces.Box(-np.inf, np.inf, (3 * goal_frames,), np.float32),
             }
         )
 
@@ -126,17 +127,33 @@ class ObservationBuilder:
     ``reset(scans, poses, goals)`` starts every robot's episode (its stack filled with the first
     frame); ``__call__(scans, poses, goals, reset_mask=None)`` appends the new frame (robots in
     ``reset_mask``, e.g. respawned ones, start a fresh stack). Both return
-    ``{"frames": (N, n_frames, *frame_shape) float32 (oldest first), "goal": (N, 3) float32}``.
+    ``{"frames": (N, n_frames, *frame_shape) float32 (oldest first), "goal": (N, 3 * goal_frames) float32}``.
     scans ``(N, 960)`` m, poses ``(N, 3)`` (x, y, theta), goals ``(N, 2)``, world frame.
     ``frame_stride``: steps between stacked frames (1: consecutive steps, the paper's stack).
+    ``goal_frames``: how many goal vectors (`goal_features`, each in the robot's frame at its own step) are
+    stacked, ``frame_stride`` steps apart, oldest first, the current one last (1: the current goal only,
+    every shipped model; 3: the paper's code, DRL-Navigation's ``state_batch``, docs/decisions.md).
     """
 
-    def __init__(self, method: str, n_robots: int, n_frames: int = N_FRAMES, frame_stride: int = 1):
+    def __init__(
+        self,
+        method: str,
+        n_robots: int,
+        n_frames: int = N_FRAMES,
+        frame_stride: int = 1,
+        goal_frames: int = 1,
+    ):
         self.encoder = get_encoder(method)
         self.method = method
         self.n_robots = int(n_robots)
         self.n_frames = int(n_frames)
         self.stack = FrameStack(self.n_frames, stride=int(frame_stride))
+        if int(goal_frames) < 1:
+            raise ValueError(f"goal_frames must be >= 1, got {goal_frames}")
+        self.goal_frames = int(goal_frames)
+        self.goal_stack = (
+            FrameStack(self.goal_frames, stride=int(frame_stride)) if self.goal_frames > 1 else None
+        )
 
     @property
     def frame_stride(self) -> int:
@@ -146,7 +163,7 @@ class ObservationBuilder:
     @property
     def observation_space(self) -> spaces.Dict:
         """One robot's observation space (see `Encoder.observation_space`)."""
-        return self.encoder.observation_space(self.n_frames)
+        return self.encoder.observation_space(self.n_frames, self.goal_frames)
 
     def _frames(self, scans: np.ndarray) -> np.ndarray:
         scans = np.asarray(scans)
@@ -157,11 +174,17 @@ class ObservationBuilder:
     def reset(self, scans: np.ndarray, poses: np.ndarray, goals: np.ndarray) -> dict[str, np.ndarray]:
         """Observations at an episode start (every robot's stack = its first frame, repeated)."""
         frames = self.stack.reset(self._frames(scans))
-        return {"frames": frames, "goal": goal_features(poses, goals)}
+        goal = goal_features(poses, goals)
+        if self.goal_stack is not None:
+            goal = self.goal_stack.reset(goal).reshape(len(goal), -1)
+        return {"frames": frames, "goal": goal}
 
     def __call__(
         self, scans: np.ndarray, poses: np.ndarray, goals: np.ndarray, reset_mask: np.ndarray | None = None
     ) -> dict[str, np.ndarray]:
         """Observations after a step; the first call without `reset` acts as a reset."""
         frames = self.stack.push(self._frames(scans), reset_mask)
-        return {"frames": frames, "goal": goal_features(poses, goals)}
+        goal = goal_features(poses, goals)
+        if self.goal_stack is not None:
+            goal = self.goal_stack.push(goal, reset_mask).reshape(len(goal), -1)
+        return {"frames": frames, "goal": goal}

@@ -162,6 +162,12 @@ class TrainConfig(_Strict):
     frame_stride: int = Field(
         default=1, ge=1, description="ours: steps between stacked frames (1: consecutive, the paper's)"
     )
+    goal_frames: int = Field(
+        default=1,
+        ge=1,
+        description="goal vectors stacked in the observation, frame_stride steps apart (1: the current goal "
+        "only, every shipped model; 3: the paper's code, DRL-Navigation's state_batch; session 42 trial)",
+    )
     workers: int = Field(default=2, ge=0, description="rollout processes (0: collect in the learner process)")
     backend: Literal["local", "ray"] = "local"
     address: str | None = Field(

@@ -49,15 +49,17 @@ def collect_demonstrations(
     progress: bool = True,
     frame_stride: int = 1,
     progress_distance: str = "euclidean",
+    goal_frames: int = 1,
 ) -> dict:
     """ORCA demonstrations encoded for `method`, until at least `n_samples` kept robot-steps.
 
     Episodes cycle over `scenarios` (names or YAML paths), episode j with seed `seed * 100003 + j`.
     Returns ``frames`` `(M, n_frames, *frame)` (uint8 codes for map methods, float16 ranges otherwise),
-    ``goal`` `(M, 3)` float32, ``act`` `(M, 2)` float32 raw targets, ``ret`` `(M,)` float32 scaled returns,
-    and ``stats`` (episodes, robot-episodes, arrived, kept samples, wall seconds). ``frame_stride``: steps
-    between the stacked frames, as in training; ``progress_distance``: the reward's goal distance, as in
-    training (`lognav.envs.reward.GoalDistance`).
+    ``goal`` `(M, 3 * goal_frames)` float32, ``act`` `(M, 2)` float32 raw targets, ``ret`` `(M,)` float32
+    scaled returns, and ``stats`` (episodes, robot-episodes, arrived, kept samples, wall seconds).
+    ``frame_stride``: steps between the stacked frames, as in training; ``progress_distance``: the reward's
+    goal distance, as in training (`lognav.envs.reward.GoalDistance`); ``goal_frames``: goal vectors stacked,
+    as in training.
     """
     from lognav.baselines import OrcaController
 
@@ -82,7 +84,7 @@ def collect_demonstrations(
         w = worlds[name]
         w.reset(seed * 100003 + episodes)
         expert.reset(w)
-        builder = ObservationBuilder(method, w.n, n_frames, frame_stride)
+        builder = ObservationBuilder(method, w.n, n_frames, frame_stride, goal_frames)
         obs = builder.reset(w.scans, w.poses, w.goals)
         per_robot: list[list] = [[] for _ in range(w.n)]  # (frames, goal, raw act, reward) per step
         while not w.done:

@@ -35,6 +35,7 @@ def make_model(cfg: dict) -> ActorCritic:
         frame_stride=cfg["frame_stride"],
         mean_squash=cfg["mean_squash"],
         std_mode=cfg["std_mode"],
+        goal_frames=cfg["goal_frames"],
     )
 
 
@@ -64,7 +65,13 @@ class RolloutWorker:
                 respawn=self.cfg["respawn"],
                 robot_margin=self.cfg["robot_margin"],
             )
-            b = ObservationBuilder(self.cfg["method"], w.n, self.cfg["n_frames"], self.cfg["frame_stride"])
+            b = ObservationBuilder(
+                self.cfg["method"],
+                w.n,
+                self.cfg["n_frames"],
+                self.cfg["frame_stride"],
+                self.cfg["goal_frames"],
+            )
             self.worlds.append(w)
             self.builders.append(b)
             self.obs.append(b.reset(w.scans, w.poses, w.goals))

@@ -208,6 +208,7 @@ class Trainer:
             progress=progress,
             frame_stride=cfg.frame_stride,
             progress_distance=cfg.progress_distance,
+            goal_frames=cfg.goal_frames,
         )
         if pc.bc_coef > 0.0:
             self.demos = demos
