@@ -89,6 +89,13 @@ def test_card_names_a_frame_stride_only_when_it_is_not_the_papers():
     assert stride_note(3) == " (3 steps = 0.3 s apart)"
 
 
+def test_card_names_a_stacked_goal_only_when_there_is_one():
+    from lognav.ship import goal_note
+
+    assert goal_note(1) == ""
+    assert goal_note(3) == ", goal vector stacked over 3 steps"
+
+
 def test_card_names_a_mean_squash_only_when_there_is_one():
     from lognav.ship import squash_note
 

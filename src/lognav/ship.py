@@ -56,6 +56,11 @@ def squash_note(squash: str) -> str:
     return "" if squash == "none" else f", action mean squashed by a {squash} (inside the clip box)"
 
 
+def goal_note(goal_frames: int) -> str:
+    """The card's words for a stacked goal (nothing for the current goal only, every shipped model)."""
+    return "" if int(goal_frames) == 1 else f", goal vector stacked over {int(goal_frames)} steps"
+
+
 def trained_on(machines: list[dict] | None) -> str:
     """The card's words for the machines a run trained on (one record per `lognav train` call, resumes
     included; consecutive calls on the same machine are named once, from the first one's epoch)."""
@@ -320,7 +325,8 @@ def ship(
         f"- files: {', '.join(f'`{k}` ({v / 1e6:.2f} MB)' for k, v in sizes.items())}, `{name}.md`",
         f"- method `{method}`, frames {best['n_frames']} x {tuple(best['frame_shape'])}"
         f"{stride_note(best.get('frame_stride', 1))}, CNN channels "
-        f"{tuple(best['channels'])}{squash_note(best.get('mean_squash', 'none'))}",
+        f"{tuple(best['channels'])}{squash_note(best.get('mean_squash', 'none'))}"
+        f"{goal_note(best.get('goal_frames', 1))}",
         f"- seed {cfg.get('seed')}; trained {latest['epoch']} epochs = {latest['samples']:,} samples in "
         f"{latest['wall_time'] / 60:.1f} min of training wall time (test episodes included)",
         f"- shipped checkpoint: epoch {best['epoch']} ({best['samples']:,} samples, "
