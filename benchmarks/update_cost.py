@@ -5,7 +5,11 @@ minibatches of 500: both networks forward and backward, gradient clipping, two A
 `update_epochs` multiplies. Random inputs (the cost does not depend on the values). Prints seconds per
 pass and the ratio to the first widths.
 
-    .venv/bin/python benchmarks/update_cost.py [--threads 2] [--repeats 3] [--fp32]
+`--inference` adds what a rollout worker pays per step (session 43): one thread, no gradient, actor and critic
+forward on a (12, 3, 48, 48) batch (one world of 12 robots, the walled crowd), in ms per robot-sample, for
+the shipped widths, the session-3 widths and the paper's code's 64 / 128 / 256 (`DDRL4NAV`).
+
+    .venv/bin/python benchmarks/update_cost.py [--threads 2] [--repeats 3] [--fp32] [--inference]
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ from lognav.train.config import validate_config
 from lognav.train.ppo import ppo_update
 
 WIDTHS = [(16, 32, 64), (8, 16, 32)]
+INFERENCE_WIDTHS = [(8, 16, 32), (16, 32, 64), (64, 128, 256)]
 
 
 def pass_seconds(channels, bf16: bool, n: int = 2000, minibatch: int = 500, repeats: int = 3) -> float:
@@ -60,11 +65,35 @@ def pass_seconds(channels, bf16: bool, n: int = 2000, minibatch: int = 500, repe
     return sorted(times)[len(times) // 2]
 
 
+def sample_ms(channels, robots: int = 12, repeats: int = 50) -> float:
+    """Median ms per robot-sample of one rollout step's actor + critic forward on `robots` observations,
+    on one thread as a rollout worker runs (after 5 warm-up steps)."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    torch.manual_seed(0)
+    model = ActorCritic("logmap", (48, 48), 3, channels)
+    frames = (torch.rand(robots, 3, 48, 48) > 0.5).float()
+    goal = torch.randn(robots, 3)
+    times = []
+    with torch.no_grad():
+        for i in range(repeats + 5):
+            t0 = time.perf_counter()
+            model.dist(frames, goal)
+            model.value(frames, goal)
+            if i >= 5:
+                times.append(time.perf_counter() - t0)
+    torch.set_num_threads(threads)
+    return 1000 * sorted(times)[len(times) // 2] / robots
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--fp32", action="store_true", help="no bf16 autocast (the shipped configs use bf16)")
+    ap.add_argument(
+        "--inference", action="store_true", help="also a rollout worker's forward cost per sample"
+    )
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     torch.set_flush_denormal(True)
@@ -76,6 +105,15 @@ def main() -> None:
         print(
             f"channels {ch}: {s:.3f} s per 2000-sample pass ({base / s:.2f}x), {params:,} policy parameters"
         )
+    if args.inference:
+        first = None
+        for ch in INFERENCE_WIDTHS:
+            ms = sample_ms(ch)
+            first = first or ms
+            print(
+                f"channels {ch}: {ms:.2f} ms per robot-sample, rollout forward on 1 thread ({ms / first:.1f}x); "
+                f"{2000 * ms / 1000:.0f} s of one core per 2000-sample epoch"
+            )
 
 
 if __name__ == "__main__":
