@@ -134,3 +134,10 @@ def summarize(here: Path, heading: str, trial_glob: str, trial_label: str) -> No
         f"\nmean paired b-e difference {gain:+.3f}, b-d {bd:+.3f}; corridor >= {CORRIDOR_PASS} in {passed} of "
         f"{len(pairs)} trial draws. Rule: {verdict}."
     )
+    if len(pairs) > 1:
+        diffs = [t["be"] - s["be"] for t, s in pairs]
+        sd = statistics.stdev(diffs)
+        print(
+            f"\nSpread (not part of the rule): the paired b-e differences have sd {sd:.3f}, so the mean is "
+            f"{gain / (sd / len(diffs) ** 0.5):.1f} standard errors from 0 over {len(diffs)} pairs."
+        )
