@@ -36,6 +36,7 @@ class Recording:
     def __init__(self, policy):
         self.policy = policy
         self.method, self.n_frames, self.frame_stride = policy.method, policy.n_frames, policy.frame_stride
+        self.goal_frames = policy.goal_frames
         self.log_std = self.speed = None
 
     def act(self, obs: dict, deterministic: bool = True, rng=None) -> np.ndarray:

@@ -82,7 +82,7 @@ class LearnedController:
                 world.n,
                 int(self.policy.n_frames),
                 int(self.policy.frame_stride),
-                int(getattr(self.policy, "goal_frames", 1)),
+                int(self.policy.goal_frames),
             )
         self._fresh = True
         if not self.deterministic and world.episode_seed is not None:

@@ -151,9 +151,7 @@ class ObservationBuilder:
         if int(goal_frames) < 1:
             raise ValueError(f"goal_frames must be >= 1, got {goal_frames}")
         self.goal_frames = int(goal_frames)
-        self.goal_stack = (
-            FrameStack(self.goal_frames, stride=int(frame_stride)) if self.goal_frames > 1 else None
-        )
+        self.goal_stack = FrameStack(self.goal_frames, stride=int(frame_stride))
 
     @property
     def frame_stride(self) -> int:
@@ -174,17 +172,13 @@ class ObservationBuilder:
     def reset(self, scans: np.ndarray, poses: np.ndarray, goals: np.ndarray) -> dict[str, np.ndarray]:
         """Observations at an episode start (every robot's stack = its first frame, repeated)."""
         frames = self.stack.reset(self._frames(scans))
-        goal = goal_features(poses, goals)
-        if self.goal_stack is not None:
-            goal = self.goal_stack.reset(goal).reshape(len(goal), -1)
-        return {"frames": frames, "goal": goal}
+        goal = self.goal_stack.reset(goal_features(poses, goals))
+        return {"frames": frames, "goal": goal.reshape(len(goal), -1)}
 
     def __call__(
         self, scans: np.ndarray, poses: np.ndarray, goals: np.ndarray, reset_mask: np.ndarray | None = None
     ) -> dict[str, np.ndarray]:
         """Observations after a step; the first call without `reset` acts as a reset."""
         frames = self.stack.push(self._frames(scans), reset_mask)
-        goal = goal_features(poses, goals)
-        if self.goal_stack is not None:
-            goal = self.goal_stack.push(goal, reset_mask).reshape(len(goal), -1)
-        return {"frames": frames, "goal": goal}
+        goal = self.goal_stack.push(goal_features(poses, goals), reset_mask)
+        return {"frames": frames, "goal": goal.reshape(len(goal), -1)}
