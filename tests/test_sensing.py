@@ -480,6 +480,61 @@ def test_linear_warp_draws_about_twice_the_cells():
     assert blind >= 8
 
 
+# ---------------------------------------------------------------- logmappaper (session 44 trial)
+
+
+@settings(derandomize=True, max_examples=25, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_paper_warp_table_equals_the_paper_codes_call(seed):
+    """The table path equals ``cv2.warpPolar`` called as the paper group's ``cv2.linearPolar`` (float64
+    source, centre (24, 24), radius 1.1 x the half-diagonal, bilinear, no outlier fill); every pixel's
+    weights are non-negative and sum to 1, so a uniform ring image gives that value everywhere."""
+    rng = np.random.default_rng(seed)
+    rings = rng.choice(np.array([0.0, 0.5, 1.0], np.float32), size=(3, 48, 48))
+    got = logmap_mod.rings_to_log_map_paper(rings)
+    np.testing.assert_allclose(got, logmap_mod.log_map_paper_warppolar(rings), atol=2e-6)
+    assert got.dtype == np.float32 and got.min() >= 0.0 and got.max() <= 1.0
+    idx, w = logmap_mod._paper_table()
+    assert idx.shape == (48 * 48, 4) and np.all(w >= 0)
+    np.testing.assert_allclose(w.sum(axis=1), 1.0, atol=1e-6)
+    for v in (0.0, 0.5, 1.0):
+        flat = logmap_mod.rings_to_log_map_paper(np.full((1, 48, 48), v, np.float32))
+        np.testing.assert_allclose(flat, v, atol=1e-6)
+    scans = random_scans(seed % 1000)
+    np.testing.assert_allclose(
+        logmap_mod.log_map_paper(scans),
+        logmap_mod.log_map_paper_warppolar(logmap_mod.ring_image(scans)),
+        atol=2e-6,
+    )
+
+
+def test_paper_warp_draws_every_cell_from_0_23_to_2_5_m_and_keeps_its_orientation():
+    """Rings 5-30 of every sector weigh on some pixel and change the map when their obstacle turns
+    unknown (the nearest warp hides most of them); rings past 44 (4.9 m) are off the image; the heading
+    sector lands left of the centre, the robot's right (sector 0) right of it (the paper code's angles)."""
+    idx, w = logmap_mod._paper_table()
+    cells = np.unique(idx[w > 0])
+    cells = cells[cells < 48 * 48]
+    shown = np.zeros((48, 48), bool)
+    shown[cells // 48, cells % 48] = True
+    assert shown[:, 5:31].all() and not shown[:, 45:].any() and 1600 <= len(cells) <= 1700
+    bounds = ring_bounds(48)
+    for s, k in ((10, 17), (30, 9), (40, 28)):  # one obstacle cell against the same rings with it unknown
+        scan = np.full((1, 960), 6.0, np.float32)
+        scan[0, 20 * s : 20 * s + 20] = 0.5 * (bounds[k] + bounds[k + 1])
+        rings = logmap_mod.ring_image(scan)
+        assert rings[0, s, k] == 1.0
+        gone = rings.copy()
+        gone[0, s, k] = 0.5
+        assert np.any(logmap_mod.rings_to_log_map_paper(rings) > logmap_mod.rings_to_log_map_paper(gone))
+    for s, side in ((24, "left"), (0, "right")):
+        scan = np.full((1, 960), 6.0, np.float32)
+        scan[0, 20 * s : 20 * s + 20] = 1.0
+        img = logmap_mod.log_map_paper(scan)[0]
+        rows, cols = np.nonzero(img > 0.5)
+        assert len(cols) and (np.all(cols < 24) if side == "left" else np.all(cols > 24)), s
+
+
 # ---------------------------------------------------------------- codes
 
 
@@ -611,6 +666,7 @@ def test_registry_shapes_dtypes_and_spaces():
         "logmap360",
         "logmapmax",
         "logmaplinear",
+        "logmappaper",
         "gridmap",
         "sensor",
         "angular",

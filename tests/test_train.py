@@ -153,7 +153,9 @@ def test_log_probs_and_action_mapping_are_consistent():
     np.testing.assert_allclose(from_command(cmd[1:]), np.clip(raw[1:], -1, 1), atol=1e-6)
 
 
-@pytest.mark.parametrize("method", ["logmap", "logpolar", "logmaplinear", "gridmap", "sensor", "angular"])
+@pytest.mark.parametrize(
+    "method", ["logmap", "logpolar", "logmaplinear", "logmappaper", "gridmap", "sensor", "angular"]
+)
 def test_two_epoch_run_writes_all_files(tmp_path, method):
     cfg = tiny(method=method)
     row = Trainer(cfg, tmp_path).train(progress=False)

@@ -227,7 +227,7 @@ def export_onnx(policy, out: str | Path, *, verify: bool = True, seed: int = 0) 
 
 def random_observations(model, batch: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     """Observations spanning what the encoders produce: map values {0, 0.5, 1} for the coded maps,
-    [0, 1] for the range methods and `logmaplinear`; goals within 8 m in any direction."""
+    [0, 1] for the range methods, `logmaplinear` and `logmappaper`; goals within 8 m in any direction."""
     shape = (batch, model.n_frames, *model.frame_shape)
     if ENCODERS[model.method].stores_codes:
         frames = rng.choice(np.array([0.0, 0.5, 1.0], np.float32), size=shape)

@@ -30,7 +30,7 @@ from torch import nn
 MEAN_SQUASHES = ("none", "tanh")
 STD_MODES = ("parameter", "state")
 LOG_STD_BOUNDS = (-3.0, 0.5)  # std_mode "state": the per-state log-std is clamped here (std 0.05 to 1.65)
-MAP_METHODS = ("logmap", "logpolar", "logmap360", "logmapmax", "logmaplinear", "gridmap")
+MAP_METHODS = ("logmap", "logpolar", "logmap360", "logmapmax", "logmaplinear", "logmappaper", "gridmap")
 RANGE_METHODS = ("sensor", "angular")
 METHODS = MAP_METHODS + RANGE_METHODS
 GOAL_SCALE = torch.tensor([1 / 5.0, 1 / 5.0, 1 / 3.14159265])

@@ -18,6 +18,7 @@ from .logmap import (
     log_map_linear,
     log_map_max,
     log_map_max_codes,
+    log_map_paper,
     ring_image,
     ring_image_codes,
 )
@@ -35,7 +36,8 @@ class Encoder:
     name: registry key; frame_shape: shape of one robot's frame; encode: ``(N, 960)`` scans in metres
     -> ``(N, *frame_shape)`` float32 in [0, 1]; encode_codes: for the map encoders, the same frames as
     uint8 codes (0 free, 1 obstacle, 2 unknown) for compact buffers (`from_codes` turns them back),
-    None for range encoders and for maps with other values (`logmaplinear`); description: one line for help texts.
+    None for range encoders and for maps with other values (`logmaplinear`, `logmappaper`);
+    description: one line for help texts.
     """
 
     name: str
@@ -95,6 +97,12 @@ ENCODERS: dict[str, Encoder] = {
         None,
         "trial: the log map warped with bilinear interpolation (grey levels, no codes)",
     ),
+    "logmappaper": _map_encoder(
+        "logmappaper",
+        log_map_paper,
+        None,
+        "trial: the log map warped as the paper group's code does (360 deg, bilinear, radius 37 px)",
+    ),
     "gridmap": _map_encoder(
         "gridmap", grid_map, grid_map_codes, "6 m egocentric grid map (map-based baseline, Chen et al.)"
     ),
@@ -108,9 +116,9 @@ ENCODERS: dict[str, Encoder] = {
         description="48 down-sampled ranges, normalised",
     ),
 }
-"""Observation methods by name: ``logmap``, ``logpolar``, ``logmap360``, ``logmapmax`` and ``logmaplinear``
-(our ablation and trials), ``gridmap``, ``sensor``, ``angular``. Map encoders without ``encode_codes``
-(``logmaplinear``) are stored as float frames."""
+"""Observation methods by name: ``logmap``, ``logpolar``, ``logmap360``, ``logmapmax``, ``logmaplinear`` and
+``logmappaper`` (our ablation and trials), ``gridmap``, ``sensor``, ``angular``. Map encoders without
+``encode_codes`` (``logmaplinear``, ``logmappaper``) are stored as float frames."""
 
 
 def get_encoder(method: str) -> Encoder:

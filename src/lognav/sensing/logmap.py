@@ -400,6 +400,83 @@ def log_map_linear(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarra
     return rings_to_log_map_linear(ring_image(scans, max_range))
 
 
+PAPER_CENTER = (MAP_SIZE / 2, MAP_SIZE / 2)
+"""Warp centre (x, y) in pixels of the paper group's code (``(w / 2, h / 2)``): (24, 24)."""
+
+PAPER_MAX_RADIUS = 1.1 * float(np.hypot(MAP_SIZE / 2, MAP_SIZE / 2))
+"""Its warp radius in pixels: 1.1 x the half-diagonal, 37.3 px for the 48 rings (0.78 px per ring)."""
+
+WARP_FLAGS_PAPER = cv2.INTER_LINEAR | cv2.WARP_POLAR_LINEAR | cv2.WARP_INVERSE_MAP
+"""Its flags: ``cv2.linearPolar(img, centre, radius, cv2.WARP_INVERSE_MAP)`` interpolates bilinearly
+(flag 0) and fills no outliers; OpenCV 4's ``linearPolar`` is ``warpPolar`` with the source's size and
+``WARP_POLAR_LINEAR`` (OpenCV 5 dropped ``linearPolar``)."""
+
+
+def log_map_paper_warppolar(rings: np.ndarray) -> np.ndarray:
+    """Reference path of `log_map_paper`: the paper group's warp called per robot on the sector x ring
+    image itself, as a float64 source as their code passes it. rings ``(N, 48, 48)`` -> ``(N, 48, 48)``
+    float32."""
+    rings = np.asarray(rings, dtype=np.float64)
+    out = np.empty((rings.shape[0], MAP_SIZE, MAP_SIZE), dtype=np.float32)
+    for n in range(rings.shape[0]):
+        out[n] = cv2.warpPolar(
+            rings[n], (MAP_SIZE, MAP_SIZE), PAPER_CENTER, PAPER_MAX_RADIUS, WARP_FLAGS_PAPER
+        )
+    return out
+
+
+@lru_cache(maxsize=1)
+def _paper_table() -> tuple[np.ndarray, np.ndarray]:
+    """`log_map_paper_warppolar` as a sparse linear map: per pixel (row-major) the flat ring-image
+    indices ``(2304, 4)`` int64 (sentinel 2304 pads) and weights ``(2304, 4)`` float32 with
+    ``map = sum_k w[p, k] ring[idx[p, k]]``, derived by warping one one-hot float64 source per cell with
+    exactly that call (the warp is linear in its source; every pixel's weights sum to 1, tested)."""
+    weights = np.empty((N_SECTORS * N_RINGS, MAP_SIZE * MAP_SIZE), dtype=np.float32)
+    src = np.zeros((1, N_SECTORS, N_RINGS), dtype=np.float64)
+    for s in range(N_SECTORS):
+        for k in range(N_RINGS):
+            src[0, s, k] = 1.0
+            weights[s * N_RINGS + k] = log_map_paper_warppolar(src)[0].reshape(-1)
+            src[0, s, k] = 0.0
+    per_pixel = weights.T  # (pixels, cells)
+    width = int((per_pixel != 0).sum(axis=1).max())
+    order = np.argsort(-per_pixel, axis=1, kind="stable")[:, :width]
+    w = np.take_along_axis(per_pixel, order, axis=1)
+    idx = np.where(w != 0, order, N_SECTORS * N_RINGS)
+    for a in (idx, w):
+        a.setflags(write=False)
+    return idx, w
+
+
+def rings_to_log_map_paper(rings: np.ndarray) -> np.ndarray:
+    """Warp ring images ``(N, 48, 48)`` with `_paper_table` -> ``(N, 48, 48)`` float32 in [0, 1]; equals
+    `log_map_paper_warppolar` to float32 rounding."""
+    rings = np.asarray(rings, dtype=np.float32)
+    idx, w = _paper_table()
+    flat = _flat_with_sentinel(rings, np.float32(0.0))
+    out = np.einsum("npk,pk->np", flat[:, idx], w)
+    return np.clip(out, 0.0, 1.0, out=out).reshape(-1, MAP_SIZE, MAP_SIZE)
+
+
+def log_map_paper(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
+    """The `logmappaper` trial (session 44): the log map as the paper group's code draws it
+    (``DRL-Navigation/img_env``, ``envs/utils/lidar_process.py``: ``down_sample(lasers, 20)``,
+    ``lidar_log_map(..., 48)``, then ``cv2.linearPolar(img, (24, 24), 1.1 * hypot(24, 24),
+    WARP_INVERSE_MAP)``; read in session 44, no code taken). ``(N, 960)`` metres -> ``(N, 48, 48)``
+    float32 in [0, 1].
+
+    The same ring image as `log_map` (their ring bounds and 0 / 1 / 0.5 values are ours), warped
+    differently: the 48 sector rows span the whole circle (7.5 degrees of image angle each, as
+    `log_map_360`), bilinearly (as `log_map_linear`), and over a radius of 37.3 px instead of 24, so
+    every ring gets 0.78 px and the image holds rings 0-30 (0-2.5 m) all round and up to ring 44 (4.9 m)
+    in its corners. Every cell of rings 5-30 (0.23-2.5 m) weighs on some pixel (1,633 of the 2,304 cells
+    in all; `log_map` shows 834). Their
+    orientation is kept: image angle ``2 pi s / 48`` clockwise from +x for sector ``s`` (0 = the robot's
+    right), so the heading (sector 24) points left. No uint8 codes: the values are grey levels.
+    """
+    return rings_to_log_map_paper(ring_image(scans, max_range))
+
+
 def ring_image(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
     """The log map before the warp (the `logpolar` ablation input): ``(N, 960)`` metres -> ``(N, 48, 48)``
     float32 in {0.0, 1.0, 0.5}, row = sector (0 = the robot's right), column = ring (0 = nearest).
