@@ -1,4 +1,4 @@
-"""What the paired-trial summaries share (sessions 41 and 42): a Comb1 log-map trial against the AMD EPYC draws
+"""What the paired-trial summaries share (sessions 41, 42 and 44): a Comb1 log-map trial against the AMD EPYC draws
 of the shipped config, paired by seed, and the decision rule those sessions' rules.md fix.
 
 A session's `summarize.py` calls `summarize(its folder, heading, trial run glob, trial label)`. It reads the

@@ -20,7 +20,7 @@ import numpy as np
 from ._conventions import BEAM_ANGLES, MAX_RANGE, N_BEAMS, N_RINGS
 from .encoders import ObservationBuilder
 from .gridmap import grid_map, grid_map_codes
-from .logmap import log_map, log_map_codes, log_map_linear, log_map_warppolar, rings_to_log_map
+from .logmap import log_map, log_map_codes, log_map_linear, log_map_paper, log_map_warppolar, rings_to_log_map
 from .scan import angular, downsample, log_polar_rings, raw
 
 LOGMAP_TARGET = 20_000
@@ -79,6 +79,7 @@ def run(n_robots: int = 20, repeats: int = 200, as_json: bool = False, quiet: bo
         "logmap_codes": (lambda: log_map_codes(scans), repeats),
         "logmap_warppolar": (lambda: log_map_warppolar(log_polar_rings(downsample(scans))), slow),
         "logmaplinear": (lambda: log_map_linear(scans), repeats),  # session 31 trial (bilinear warp)
+        "logmappaper": (lambda: log_map_paper(scans), repeats),  # session 44 trial (the paper code's warp)
         "warp_table_only": (lambda: rings_to_log_map(rings), repeats),
         "warppolar_only": (lambda: log_map_warppolar(rings), slow),
         "rings": (lambda: log_polar_rings(downsample(scans), N_RINGS), repeats),
