@@ -368,6 +368,13 @@ def _linear_table() -> tuple[np.ndarray, np.ndarray]:
                 src, (MAP_SIZE, MAP_SIZE), CENTER, MAX_RADIUS, WARP_FLAGS_LINEAR
             ).reshape(-1)
             src[rows, k] = 0.0
+    return _sparse_by_pixel(weights)
+
+
+def _sparse_by_pixel(weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Dense warp weights ``(cells, pixels)`` -> per pixel the flat cell indices ``(pixels, K)`` int64
+    (sentinel 2304 pads) and their weights ``(pixels, K)`` float32, largest first, read-only; K is the
+    most cells any pixel weighs."""
     per_pixel = weights.T  # (pixels, cells)
     width = int((per_pixel != 0).sum(axis=1).max())
     order = np.argsort(-np.abs(per_pixel), axis=1, kind="stable")[:, :width]
@@ -438,14 +445,7 @@ def _paper_table() -> tuple[np.ndarray, np.ndarray]:
             src[0, s, k] = 1.0
             weights[s * N_RINGS + k] = log_map_paper_warppolar(src)[0].reshape(-1)
             src[0, s, k] = 0.0
-    per_pixel = weights.T  # (pixels, cells)
-    width = int((per_pixel != 0).sum(axis=1).max())
-    order = np.argsort(-per_pixel, axis=1, kind="stable")[:, :width]
-    w = np.take_along_axis(per_pixel, order, axis=1)
-    idx = np.where(w != 0, order, N_SECTORS * N_RINGS)
-    for a in (idx, w):
-        a.setflags(write=False)
-    return idx, w
+    return _sparse_by_pixel(weights)
 
 
 def rings_to_log_map_paper(rings: np.ndarray) -> np.ndarray:
