@@ -388,10 +388,15 @@ def _sparse_by_pixel(weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def rings_to_log_map_linear(rings: np.ndarray) -> np.ndarray:
     """Warp ring images ``(N, 48, 48)`` with the bilinear table -> ``(N, 48, 48)`` float32; equals
     `log_map_linear_warppolar` to float32 rounding (the sum's order differs)."""
-    rings = np.asarray(rings, dtype=np.float32)
-    idx, w = _linear_table()
-    flat = _flat_with_sentinel(rings - np.float32(UNKNOWN), np.float32(0.0))
-    out = np.einsum("npk,pk->np", flat[:, idx], w) + np.float32(UNKNOWN)
+    return _apply_sparse(rings, _linear_table(), shift=UNKNOWN)
+
+
+def _apply_sparse(rings: np.ndarray, table: tuple[np.ndarray, np.ndarray], shift: float) -> np.ndarray:
+    """``shift + sum_k w[p, k] (ring[idx[p, k]] - shift)`` per pixel for ring images ``(N, 48, 48)``
+    (the sentinel cell reads 0 after the shift) -> ``(N, 48, 48)`` float32 clipped to [0, 1]."""
+    idx, w = table
+    flat = _flat_with_sentinel(np.asarray(rings, dtype=np.float32) - np.float32(shift), np.float32(0.0))
+    out = np.einsum("npk,pk->np", flat[:, idx], w) + np.float32(shift)
     return np.clip(out, 0.0, 1.0, out=out).reshape(-1, MAP_SIZE, MAP_SIZE)
 
 
@@ -451,11 +456,7 @@ def _paper_table() -> tuple[np.ndarray, np.ndarray]:
 def rings_to_log_map_paper(rings: np.ndarray) -> np.ndarray:
     """Warp ring images ``(N, 48, 48)`` with `_paper_table` -> ``(N, 48, 48)`` float32 in [0, 1]; equals
     `log_map_paper_warppolar` to float32 rounding."""
-    rings = np.asarray(rings, dtype=np.float32)
-    idx, w = _paper_table()
-    flat = _flat_with_sentinel(rings, np.float32(0.0))
-    out = np.einsum("npk,pk->np", flat[:, idx], w)
-    return np.clip(out, 0.0, 1.0, out=out).reshape(-1, MAP_SIZE, MAP_SIZE)
+    return _apply_sparse(rings, _paper_table(), shift=0.0)
 
 
 def log_map_paper(scans: np.ndarray, max_range: float = MAX_RANGE) -> np.ndarray:
