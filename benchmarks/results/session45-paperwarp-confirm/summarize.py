@@ -84,7 +84,13 @@ def main() -> None:
     bd = statistics.mean(t["bd"] - shipped[t["seed"]]["bd"] for t in fresh)
     print(
         f"\nmean paired b-e difference {statistics.mean(diffs):+.3f} (lowest {min(diffs):+.3f}), b-d {bd:+.3f}; "
-        f"corridor >= {CORRIDOR_PASS} in {passed} of {len(fresh)} trial draws. Rule: {verdict(diffs, passed)}."
+        f"corridor >= {CORRIDOR_PASS} in {passed} of {len(fresh)} trial draws. "
+        + (
+            f"Rule: {verdict(diffs, passed)}."
+            if len(fresh) == 2
+            else f"The rule's reading of one pair: {verdict(diffs, passed)}, but one pair is too few to confirm "
+            "anything (rules.md, amendment)."
+        )
     )
     pooled = sorted(evaluated(S44) + fresh, key=lambda d: d["seed"])
     all_diffs = [t["be"] - shipped[t["seed"]]["be"] for t in pooled]
