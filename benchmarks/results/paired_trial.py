@@ -73,13 +73,22 @@ def table(title: str, draws: list[dict]) -> None:
         )
 
 
+def compare_logs(check: Path, reference: Path) -> tuple[list[dict], list[dict], list[str], bool]:
+    """A check run's log.csv rows, the reference run's first as many, the fields compared (timings and the
+    test reach aside) and whether every compared field is equal."""
+    ours = log_rows(check)
+    theirs = log_rows(reference)[: len(ours)]
+    fields = [k for k in ours[0] if k not in UNCOMPARED]
+    same = all(a[k] == b[k] for a, b in zip(ours, theirs, strict=True) for k in fields)
+    return ours, theirs, fields, same
+
+
 def pairing_check(here: Path) -> None:
     """rules.md's check: today's code trains session 31's seed-0 run (log.csv rows 1-2, timings aside);
     `here`: the session's folder, holding `pairing_check/log.csv`."""
-    ours = log_rows(here / "pairing_check")
-    theirs = log_rows(RESULTS / "session31-linear" / "ship_s0")[: len(ours)]
-    fields = [k for k in ours[0] if k not in UNCOMPARED]
-    same = all(a[k] == b[k] for a, b in zip(ours, theirs, strict=True) for k in fields)
+    ours, theirs, fields, same = compare_logs(
+        here / "pairing_check", RESULTS / "session31-linear" / "ship_s0"
+    )
     print("\n## Pairing check\n")
     print(
         f"`pairing_check/log.csv` (configs/logmap-comb1.yaml, seed 0, `--epochs {len(ours)}`, today's code) against "
@@ -98,16 +107,25 @@ def repeat_check(here: Path, heading: str, check: str, reference: Path, config: 
     """A later session's check that its code still trains a committed run's first epochs field for field
     (timings and the test reach aside). `here / check` and `reference` hold the log.csv files;
     `config`: what the check trained, as the rule names it; an empty `heading` continues the section above."""
-    ours = log_rows(here / check)
-    theirs = log_rows(reference)[: len(ours)]
-    fields = [k for k in ours[0] if k not in UNCOMPARED]
-    same = all(a[k] == b[k] for a, b in zip(ours, theirs, strict=True) for k in fields)
+    ours, _, fields, same = compare_logs(here / check, reference)
     print(f"\n## {heading}\n" if heading else "")
     print(
         f"`{check}/log.csv` ({config}, seed 0, `--epochs {len(ours)}`) against "
         f"`{reference.relative_to(RESULTS)}/log.csv`, {len(fields)} fields a row: "
         + ("**identical**." if same else "**different** (rules.md says what follows).")
     )
+
+
+def paired_table(pairs: list[tuple[dict, dict]]) -> None:
+    """The "Paired with the same seeds" section: one row per (trial draw, shipped draw) of a seed."""
+    print("\n## Paired with the same seeds\n")
+    print("| seed | b-d trial / shipped | corridor trial / shipped | b-e trial / shipped | b-e difference |")
+    print("|---|---|---|---|---|")
+    for t, s in pairs:
+        print(
+            f"| {t['seed']} | {t['bd']:.3f} / {s['bd']:.3f} | {t['ar'][3]:.3f} / {s['ar'][3]:.3f} "
+            f"| {t['be']:.3f} / {s['be']:.3f} | {t['be'] - s['be']:+.3f} |"
+        )
 
 
 def summarize(here: Path, heading: str, trial_glob: str, trial_label: str, checks: tuple = ()) -> None:
@@ -132,14 +150,7 @@ def summarize(here: Path, heading: str, trial_glob: str, trial_label: str, check
     pairs = [(t, shipped[t["seed"]]) for t in trial if t["seed"] in shipped]
     if not pairs:
         return
-    print("\n## Paired with the same seeds\n")
-    print("| seed | b-d trial / shipped | corridor trial / shipped | b-e trial / shipped | b-e difference |")
-    print("|---|---|---|---|---|")
-    for t, s in pairs:
-        print(
-            f"| {t['seed']} | {t['bd']:.3f} / {s['bd']:.3f} | {t['ar'][3]:.3f} / {s['ar'][3]:.3f} "
-            f"| {t['be']:.3f} / {s['be']:.3f} | {t['be'] - s['be']:+.3f} |"
-        )
+    paired_table(pairs)
     gain = statistics.mean(t["be"] - s["be"] for t, s in pairs)
     bd = statistics.mean(t["bd"] - s["bd"] for t, s in pairs)
     passed = sum(t["ar"][3] >= CORRIDOR_PASS for t, _ in pairs)

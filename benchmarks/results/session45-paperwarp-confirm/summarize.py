@@ -22,6 +22,7 @@ from paired_trial import (  # noqa: E402
     CORRIDOR_PASS,
     RESULTS,
     draw,
+    paired_table,
     pairing_check,
     repeat_check,
     table,
@@ -70,15 +71,7 @@ def main() -> None:
     table("shipped config, AMD EPYC (session 34)", [shipped[s] for s in (5, 6)])
     if not fresh:
         return
-    print("\n## Paired with the same seeds\n")
-    print("| seed | b-d trial / shipped | corridor trial / shipped | b-e trial / shipped | b-e difference |")
-    print("|---|---|---|---|---|")
-    for t in fresh:
-        s = shipped[t["seed"]]
-        print(
-            f"| {t['seed']} | {t['bd']:.3f} / {s['bd']:.3f} | {t['ar'][3]:.3f} / {s['ar'][3]:.3f} "
-            f"| {t['be']:.3f} / {s['be']:.3f} | {t['be'] - s['be']:+.3f} |"
-        )
+    paired_table([(t, shipped[t["seed"]]) for t in fresh])
     diffs = [t["be"] - shipped[t["seed"]]["be"] for t in fresh]
     passed = sum(t["ar"][3] >= CORRIDOR_PASS for t in fresh)
     bd = statistics.mean(t["bd"] - shipped[t["seed"]]["bd"] for t in fresh)
