@@ -51,6 +51,11 @@ def draw(run: Path) -> dict:
     }
 
 
+def evaluated(folder: Path, glob: str) -> list[dict]:
+    """The draws of the run folders `folder/<glob>` whose Table II evaluation is written, by folder name."""
+    return [draw(r) for r in sorted(folder.glob(glob)) if (r / "eval_sampled_50ep.json").exists()]
+
+
 def table(title: str, draws: list[dict]) -> None:
     print(f"\n### {title}\n")
     print(
@@ -142,7 +147,7 @@ def summarize(here: Path, heading: str, trial_glob: str, trial_label: str, check
     pairing_check(here)
     for args in checks:
         repeat_check(here, *args)
-    trial = [draw(r) for r in sorted(here.glob(trial_glob)) if (r / "eval_sampled_50ep.json").exists()]
+    trial = evaluated(here, trial_glob)
     shipped = {d["seed"]: d for d in (draw(r) for r in AMD_SHIPPED)}
     print("\n## Draws")
     table(trial_label, trial)

@@ -18,8 +18,8 @@ from summarize import AMD_SHIPPED, CORRIDOR_PASS, FRESH_SHIPPED, HERE, S44, draw
 
 def main() -> None:
     shipped = {d["seed"]: d for d in (draw(r) for r in AMD_SHIPPED + FRESH_SHIPPED)}
-    trial = sorted(evaluated(S44) + evaluated(HERE), key=lambda d: d["seed"])
-    fresh = {d["seed"] for d in evaluated(HERE)}
+    trial = sorted(evaluated(S44, "paper_s*") + evaluated(HERE, "paper_s*"), key=lambda d: d["seed"])
+    fresh = {d["seed"] for d in evaluated(HERE, "paper_s*")}
     fig, axes = plt.subplots(1, 2, figsize=(9, 4))
     for ax, key, title in ((axes[0], "be", "b-e (Ar, 4 scenarios)"), (axes[1], "corridor", "corridor Ar")):
         for t in trial:

@@ -22,6 +22,7 @@ from paired_trial import (  # noqa: E402
     CORRIDOR_PASS,
     RESULTS,
     draw,
+    evaluated,
     paired_table,
     pairing_check,
     repeat_check,
@@ -30,11 +31,6 @@ from paired_trial import (  # noqa: E402
 
 S44 = RESULTS / "session44-paperwarp"
 FRESH_SHIPPED = [RESULTS / "session34-wide-confirm" / f"ship_s{s}" for s in (5, 6)]
-
-
-def evaluated(folder: Path) -> list[dict]:
-    """The draws of `folder/paper_s*` whose Table II evaluation is written, by seed."""
-    return [draw(r) for r in sorted(folder.glob("paper_s*")) if (r / "eval_sampled_50ep.json").exists()]
 
 
 def verdict(diffs: list[float], passed: int) -> str:
@@ -64,7 +60,7 @@ def main() -> None:
         S44 / "paper_s0",
         "session 44's logmappaper-comb1.yaml",
     )
-    fresh = evaluated(HERE)
+    fresh = evaluated(HERE, "paper_s*")
     shipped = {d["seed"]: d for d in (draw(r) for r in AMD_SHIPPED + FRESH_SHIPPED)}
     print("\n## Draws")
     table("logmappaper, fresh seeds (this rule)", fresh)
@@ -85,7 +81,7 @@ def main() -> None:
             "anything (rules.md, amendment)."
         )
     )
-    pooled = sorted(evaluated(S44) + fresh, key=lambda d: d["seed"])
+    pooled = sorted(evaluated(S44, "paper_s*") + fresh, key=lambda d: d["seed"])
     all_diffs = [t["be"] - shipped[t["seed"]]["be"] for t in pooled]
     sd = statistics.stdev(all_diffs)
     print(
