@@ -75,6 +75,23 @@ def test_shipped_checkpoint_acts_like_the_runs_best(run_dir, tmp_path):
         b.model.value(torch.as_tensor(obs["frames"]), torch.as_tensor(obs["goal"]))
 
 
+def test_a_log_map_variant_ships_as_the_log_map_row_and_a_variant_name_is_refused(tmp_path):
+    # the file name's method is the Table II row; the checkpoint's method is the encoder behind it
+    cfg = {**TINY, "method": "logmappaper", "epochs": 1}
+    run = tmp_path / "run"
+    Trainer(validate_config(cfg), run).train(progress=False)
+    ship(run, tmp_path / "models", export=False)
+    card = (tmp_path / "models" / "logmap-comb1.md").read_text()
+    assert card.startswith("# logmap-comb1: logarithmic map policy trained on Comb1")
+    assert "- method `logmappaper` (serving Table II row `logmap`)" in card
+    assert load_policy(tmp_path / "models" / "logmap-comb1.pt").method == "logmappaper"
+    other = tmp_path / "run2"
+    Trainer(validate_config({**cfg, "name": "logmappaper-comb1"}), other).train(progress=False)
+    with pytest.raises(ShipError, match="names no Table II method .*encoder is 'logmappaper'"):
+        ship(other, tmp_path / "m2", export=False)
+    assert not (tmp_path / "m2").exists()
+
+
 def test_ship_names_a_directory_that_is_not_a_run(tmp_path, capsys):
     with pytest.raises(ShipError, match="no best.pt"):
         ship(tmp_path, tmp_path / "models")

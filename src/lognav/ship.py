@@ -212,7 +212,8 @@ def _table_protocol(doc: dict) -> str:
 
 
 def _eval_section(name: str, method: str, combo: str, tables: list[Path]) -> list[str]:
-    """This model's rows (and ORCA's) of each `lognav reproduce` table2.json in `tables`, one block each."""
+    """This model's rows (and ORCA's) of each `lognav reproduce` table2.json in `tables`, one block each;
+    `method`: the Table II row (`logmap`, ...), not necessarily the checkpoint's encoder."""
     if not tables:
         return ["No evaluation table given (`lognav ship RUN_DIR --table reproduce/table2.json`)."]
     envs = [e for e, spec in ENVS.items() if spec["combo"] == combo]
@@ -286,7 +287,14 @@ def ship(
     name, method = cfg.get("name"), best["method"]
     if not name or "-" not in name:
         raise ShipError(f"{run_dir}/best.pt: config name '{name}' is not '<method>-<combo>'")
-    combo = name.split("-", 1)[1]
+    # the name's method is the Table II row the model fills; the checkpoint's is the encoder that serves it
+    # (a variant of the row's, e.g. `logmappaper` for the logarithmic map)
+    row, combo = name.rsplit("-", 1)
+    if row not in METHOD_LABELS:
+        raise ShipError(
+            f"{run_dir}/best.pt: config name '{name}' names no Table II method "
+            f"({', '.join(METHOD_LABELS)}); the model's encoder is '{method}', so nothing was shipped"
+        )
     rows = read_log(run_dir / "log.csv")
     hw = machine_info()
     models_dir.mkdir(parents=True, exist_ok=True)
@@ -320,10 +328,11 @@ def ship(
     sizes = {p.name: p.stat().st_size for p in files if p.is_file()}
     test_actions = "sampled" if cfg.get("eval_sampled") else "deterministic"
     card = [
-        f"# {name}: {METHOD_LABELS[method]} policy trained on {combo.capitalize()}",
+        f"# {name}: {METHOD_LABELS[row]} policy trained on {combo.capitalize()}",
         "",
         f"- files: {', '.join(f'`{k}` ({v / 1e6:.2f} MB)' for k, v in sizes.items())}, `{name}.md`",
-        f"- method `{method}`, frames {best['n_frames']} x {tuple(best['frame_shape'])}"
+        f"- method `{method}`{'' if method == row else f' (serving Table II row `{row}`)'}, frames "
+        f"{best['n_frames']} x {tuple(best['frame_shape'])}"
         f"{stride_note(best.get('frame_stride', 1))}, CNN channels "
         f"{tuple(best['channels'])}{squash_note(best.get('mean_squash', 'none'))}"
         f"{goal_note(best.get('goal_frames', 1))}",
@@ -391,7 +400,7 @@ def ship(
         "",
         EVAL_HEADING,
         "",
-        *_eval_section(name, method, combo, tables),
+        *_eval_section(name, row, combo, tables),
         "",
         "## Config",
         "",
