@@ -176,3 +176,21 @@ def summarize(here: Path, heading: str, trial_glob: str, trial_label: str, check
             f"\nSpread (not part of the rule): the paired b-e differences have sd {sd:.3f}, so the mean is "
             f"{gain / (sd / len(diffs) ** 0.5):.1f} standard errors from 0 over {len(diffs)} pairs."
         )
+
+
+def slope_panel(
+    ax, pairs: list[tuple[int, float, float]], fresh: set, title: str, labels: tuple[str, str]
+) -> None:
+    """One panel of a paired figure on a matplotlib `ax`: per (seed, shipped value, trial value) a line from the
+    shipped draw (grey, x=0) to the trial's (x=1), green where the trial is higher, red elsewhere; the trial's
+    marker hollow for the seeds in `fresh`. `labels`: the two x tick labels."""
+    for seed, before, after in pairs:
+        colour = "tab:green" if after > before else "tab:red"
+        ax.plot([0, 1], [before, after], color=colour, alpha=0.6)
+        face = "none" if seed in fresh else colour
+        ax.scatter([1], [after], facecolors=face, edgecolors=colour, zorder=3)
+        ax.scatter([0], [before], color="grey", zorder=3)
+        ax.annotate(f"s{seed}", (1.03, after), fontsize=7, va="center")
+    ax.set_xticks([0, 1], labels)
+    ax.set_xlim(-0.3, 1.3)
+    ax.set_title(title)

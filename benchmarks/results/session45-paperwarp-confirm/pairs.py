@@ -9,10 +9,15 @@ and 7: session 44's rule (session 44-45); seeds 5 and 6: this folder's rule (hol
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import matplotlib
 
 matplotlib.use("Agg")
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import matplotlib.pyplot as plt  # noqa: E402
+from paired_trial import slope_panel  # noqa: E402
 from summarize import AMD_SHIPPED, CORRIDOR_PASS, FRESH_SHIPPED, HERE, S44, draw, evaluated  # noqa: E402
 
 
@@ -22,18 +27,9 @@ def main() -> None:
     fresh = {d["seed"] for d in evaluated(HERE, "paper_s*")}
     fig, axes = plt.subplots(1, 2, figsize=(9, 4))
     for ax, key, title in ((axes[0], "be", "b-e (Ar, 4 scenarios)"), (axes[1], "corridor", "corridor Ar")):
-        for t in trial:
-            s = shipped[t["seed"]]
-            pair = [s[key], t[key]] if key == "be" else [s["ar"][3], t["ar"][3]]
-            colour = "tab:green" if pair[1] > pair[0] else "tab:red"
-            ax.plot([0, 1], pair, color=colour, alpha=0.6)
-            face = "none" if t["seed"] in fresh else colour
-            ax.scatter([1], [pair[1]], facecolors=face, edgecolors=colour, zorder=3)
-            ax.scatter([0], [pair[0]], color="grey", zorder=3)
-            ax.annotate(f"s{t['seed']}", (1.03, pair[1]), fontsize=7, va="center")
-        ax.set_xticks([0, 1], ["shipped warp", "logmappaper"])
-        ax.set_xlim(-0.3, 1.3)
-        ax.set_title(title)
+        value = (lambda d: d["be"]) if key == "be" else (lambda d: d["ar"][3])
+        pairs = [(t["seed"], value(shipped[t["seed"]]), value(t)) for t in trial]
+        slope_panel(ax, pairs, fresh, title, ("shipped warp", "logmappaper"))
     axes[1].axhline(CORRIDOR_PASS, ls="--", color="k", lw=0.8)
     fig.suptitle("Comb1 log map, AMD EPYC, 50 sampled episodes per scenario (hollow: fresh seeds 5, 6)")
     fig.tight_layout()
