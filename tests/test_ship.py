@@ -90,6 +90,12 @@ def test_a_log_map_variant_ships_as_the_log_map_row_and_a_variant_name_is_refuse
     with pytest.raises(ShipError, match="names no Table II method .*encoder is 'logmappaper'"):
         ship(other, tmp_path / "m2", export=False)
     assert not (tmp_path / "m2").exists()
+    # a trial's own name with a row's encoder ships under that row, as before
+    third = tmp_path / "run3"
+    Trainer(validate_config({**TINY, "epochs": 1, "name": "crowd12-comb1"}), third).train(progress=False)
+    ship(third, tmp_path / "m3", export=False)
+    card3 = (tmp_path / "m3" / "crowd12-comb1.md").read_text()
+    assert card3.startswith("# crowd12-comb1: logarithmic map policy")
 
 
 def test_ship_names_a_directory_that_is_not_a_run(tmp_path, capsys):

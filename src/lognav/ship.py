@@ -291,6 +291,8 @@ def ship(
     # (a variant of the row's, e.g. `logmappaper` for the logarithmic map)
     row, combo = name.rsplit("-", 1)
     if row not in METHOD_LABELS:
+        row = method  # a trial's own name (e.g. `crowd12-comb1`): its encoder names the row, as before
+    if row not in METHOD_LABELS:
         raise ShipError(
             f"{run_dir}/best.pt: config name '{name}' names no Table II method "
             f"({', '.join(METHOD_LABELS)}); the model's encoder is '{method}', so nothing was shipped"
