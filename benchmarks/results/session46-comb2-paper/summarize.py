@@ -21,9 +21,12 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 from paired_trial import RESULTS, compare_logs, log_rows  # noqa: E402
 
+from lognav.eval.paper import TABLE_II, env_a_pooled  # noqa: E402
+
 S30 = RESULTS / "session30-batch"
 PROBE = RESULTS / "session45-comb2-probe" / "paper_s0"
 FRESH = (1, 2, 3, 4)  # rules.md: the seeds that decide; seed 0 is seen
+PAPER_A = TABLE_II["a"]["logmap"][0]  # the paper's log map on Env. a (Ar)
 
 
 def env_a(run: Path) -> dict:
@@ -32,9 +35,6 @@ def env_a(run: Path) -> dict:
     robot contacts and timeouts, its best in-training test reach with the epoch, and its wall time (min)."""
     ev = json.loads((run / "eval_sampled_50ep.json").read_text())
     crowd, narrow = ev["env_a_crowd"], ev["env_a_narrow"]
-    pooled = (crowd["n_arrived"] + narrow["n_arrived"]) / (
-        crowd["n_robot_episodes"] + narrow["n_robot_episodes"]
-    )
     steps = crowd["n_robot_steps"] + narrow["n_robot_steps"]
     aav = (crowd["Aav"] * crowd["n_robot_steps"] + narrow["Aav"] * narrow["n_robot_steps"]) / steps
     rows = log_rows(run)
@@ -44,7 +44,7 @@ def env_a(run: Path) -> dict:
         "seed": yaml.safe_load((run / "config.yaml").read_text())["seed"],
         "crowd": crowd["Ar"],
         "narrow": narrow["Ar"],
-        "a": pooled,
+        "a": env_a_pooled(ev),
         "aav": aav,
         "static": narrow["collision_static"],
         "robot": narrow["collision_robot"],
@@ -58,6 +58,16 @@ def draws(paths: list[Path]) -> dict[int, dict]:
     """The evaluated runs among `paths`, by seed."""
     found = [env_a(p) for p in paths if (p / "eval_sampled_50ep.json").exists()]
     return {d["seed"]: d for d in found}
+
+
+def runs(check_ok: bool = True) -> tuple[dict[int, dict], dict[int, dict]]:
+    """The trial's draws (this folder's `paper_s*` and the probe's seed 0) and the shipped config's (this
+    folder's `ship_s*`, session 30's seeds 0 and 1; seed 1 only if the pairing check held), by seed."""
+    trial = draws(sorted(HERE.glob("paper_s*")) + [PROBE])
+    shipped = draws(sorted(HERE.glob("ship_s*")) + [S30 / "comb2_s0", S30 / "comb2_s1"])
+    if not check_ok:
+        shipped.pop(1, None)
+    return trial, shipped
 
 
 def table(title: str, by_seed: dict[int, dict]) -> None:
@@ -105,10 +115,7 @@ def main() -> None:
         + ("**identical**: seed 1 pairs." if same else "**different**: seed 1 pairs with nothing (rules.md).")
     )
 
-    trial = draws(sorted(HERE.glob("paper_s*")) + [PROBE])
-    shipped = draws(sorted(HERE.glob("ship_s*")) + [S30 / "comb2_s0", S30 / "comb2_s1"])
-    if not same:
-        shipped.pop(1, None)
+    trial, shipped = runs(same)
     print("\n## Draws")
     table("logmappaper (seed 0: session 45's probe; 1-4: this session)", trial)
     table("shipped config, AMD EPYC (seeds 0-1: session 30; 2-4: this session)", shipped)
@@ -153,7 +160,7 @@ def main() -> None:
         print(
             f"\nAll {len(every)} pairs with seed 0 (not part of the rule): mean {mean:+.3f}, sd {sd:.3f}, "
             f"{mean / (sd / len(every) ** 0.5):.1f} standard errors from 0; trial mean Env. a {trial_a:.3f}, "
-            f"shipped {shipped_a:.3f} (the paper's log map 0.905)."
+            f"shipped {shipped_a:.3f} (the paper's log map {PAPER_A:.3f})."
         )
 
 
