@@ -2,7 +2,7 @@
 # Every method uses the same training choices (the paper's fairness rule); Table I values are the
 # defaults of lognav.train.config.TrainConfig, listed here so the file describes the whole run.
 name: logmap-comb1
-method: logmap
+method: logmappaper   # session 47: the paper group's warp (sessions 44-46); serves Table II row logmap
 scenarios:
   - {scenario: crowd_walls12, worlds: 2}   # crowd_walls with 12 robots (session 23; session 6's walls)
   - {scenario: circle, worlds: 2}

@@ -2,7 +2,7 @@
 # Every method uses the same training choices (the paper's fairness rule); Table I values are the
 # defaults of lognav.train.config.TrainConfig, listed here so the file describes the whole run.
 name: logmap-comb2
-method: logmap
+method: logmappaper   # session 47: the paper group's warp (sessions 44-46); serves Table II row logmap
 scenarios:
   - {scenario: crowd_walls, worlds: 1}   # crowd + 3 random wall pieces (session 6)
   - {scenario: narrow, worlds: 3}         # session 19: 3 of the 4 worlds are the channel (69 % of robot-steps)
