@@ -1,10 +1,12 @@
 """README's Table II from `lognav reproduce` output: one row per Env. and method, ours beside the paper's.
 
-    python benchmarks/readme_table2.py results/table2/table2.json results/table2-mean/table2.json
+    python benchmarks/readme_table2.py results/table2/table2.json results/table2-mean/table2.json \
+        results/table2-guard/table2.json
 
-prints the Markdown table that README.md shows under "Shipped models and Table II" (the sampled table's
-pooled rows, Ar with the half-width of its 95 % interval, and the mean-action Ar in the last column). Bold
-marks the best learned policy per Env. on Ar (highest) and Aav (lowest); ORCA is not ranked.
+prints the three Markdown tables README.md shows under "Shipped models and Table II": Table II (the
+sampled table's pooled rows, Ar with the half-width of its 95 % interval, the mean-action Ar last; bold:
+the best learned policy per Env. on Ar, highest, and Aav, lowest), the Aav table (Aav over arrived robots,
+Aav in brackets) and, given the guarded table, Ar without -> with the safety guard. ORCA is not ranked.
 tests/test_benchmarks.py checks that README.md holds exactly what this prints for the committed results.
 """
 
@@ -82,13 +84,55 @@ def readme_table(sampled: dict, mean: dict) -> str:
     return "\n".join(lines)
 
 
+def _learned_methods(rows: dict) -> list[str]:
+    return list(dict.fromkeys(m for (_, m) in rows if m != ORCA))
+
+
+def aav_table(sampled: dict) -> str:
+    """README's Aav table: per Env., `Aav arrived (Aav)` for each method; bold: lowest learned Aav arrived."""
+    rows = pooled_rows(sampled)
+    methods = _learned_methods(rows)
+    lines = ["| Env. | " + " | ".join([*methods, ORCA]) + " |", "|---" * (len(methods) + 2) + "|"]
+    for key in ENVS:
+        best = min(rows[(key, m)]["Aav_arrived"] for m in methods)
+        cells = [
+            _bold(
+                f"{fmt(rows[(key, m)]['Aav_arrived'])} ({fmt(rows[(key, m)]['Aav'])})",
+                m != ORCA and rows[(key, m)]["Aav_arrived"] == best,
+            )
+            for m in [*methods, ORCA]
+        ]
+        lines.append(f"| {key} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def guard_table(sampled: dict, guarded: dict) -> str:
+    """README's guard table: per Env., each learned method's Ar without -> with the guard (bold: the best
+    guarded Ar), and the paper's log map."""
+    rows_s, rows_g = pooled_rows(sampled), pooled_rows(guarded)
+    methods = _learned_methods(rows_s)
+    labels = [m.replace("logarithmic map", "log map") for m in methods]
+    lines = ["| Env. | " + " | ".join([*labels, "paper's log map"]) + " |", "|---" * (len(methods) + 2) + "|"]
+    for key in ENVS:
+        with_guard = {m: rows_g[(key, f"{m} + guard")]["Ar"] for m in methods}
+        best = max(with_guard.values())
+        cells = [
+            f"{fmt(rows_s[(key, m)]['Ar'])} -> " + _bold(fmt(with_guard[m]), with_guard[m] == best)
+            for m in methods
+        ]
+        lines.append(f"| {key} | " + " | ".join([*cells, fmt(rows_s[(key, methods[-1])]["paper_Ar"])]) + " |")
+    return "\n".join(lines)
+
+
 def main(argv: list[str]) -> int:
-    if len(argv) != 2:
+    if len(argv) not in (2, 3):
         print(__doc__.strip().splitlines()[0], file=sys.stderr)
-        print("usage: readme_table2.py SAMPLED_TABLE2_JSON MEAN_TABLE2_JSON", file=sys.stderr)
+        print("usage: readme_table2.py SAMPLED_JSON MEAN_JSON [GUARD_JSON]", file=sys.stderr)
         return 2
     docs = [json.loads(Path(p).read_text()) for p in argv]
-    print(readme_table(*docs))
+    print(readme_table(docs[0], docs[1]), aav_table(docs[0]), sep="\n\n")
+    if len(docs) == 3:
+        print("\n" + guard_table(docs[0], docs[2]))
     return 0
 
 

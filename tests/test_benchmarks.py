@@ -213,13 +213,19 @@ def test_oncoming_probe_sees_b_ahead_and_blind_goal_seek_does_not_answer_it():
 
 
 def test_readme_table_ii_is_what_the_committed_results_give():
-    """README's Table II is benchmarks/readme_table2.py's rendering of results/table2 and table2-mean."""
+    """README's Table II, its Aav table and its guard table are benchmarks/readme_table2.py's rendering of
+    results/table2, table2-mean and table2-guard."""
     import json
 
     mod = load_script("readme_table2")
-    docs = [json.loads((ROOT / "results" / d / "table2.json").read_text()) for d in ("table2", "table2-mean")]
-    table = mod.readme_table(*docs)
+    sampled, mean, guard = (
+        json.loads((ROOT / "results" / d / "table2.json").read_text())
+        for d in ("table2", "table2-mean", "table2-guard")
+    )
+    readme = (ROOT / "README.md").read_text()
+    table = mod.readme_table(sampled, mean)
     assert table.count("\n") == 1 + 5 * 5  # header, rule, 5 Env. x (4 methods + ORCA)
-    assert table in (ROOT / "README.md").read_text()
     best = [line for line in table.splitlines() if "**" in line.split("|")[3]]
     assert len(best) == 5  # one best learned Ar per Env.
+    for rendered in (table, mod.aav_table(sampled), mod.guard_table(sampled, guard)):
+        assert rendered in readme
