@@ -164,3 +164,35 @@ def test_cards_rewrites_only_the_evaluation_section_with_each_table(tmp_path, ca
     assert "notamodel.md" in capsys.readouterr().err
     assert main(["cards", str(card), "--table", str(tmp_path / "absent.json")]) != 0
     assert "absent.json: not a readable" in capsys.readouterr().err and card.read_text() == text
+
+
+SHIPPED_RETRAINS = {
+    # shipped model -> the committed trial run it retrained bit for bit (session 47's check)
+    "logmap-comb1": "session44-paperwarp/paper_s0",
+    "logmap-comb2": "session45-comb2-probe/paper_s0",
+}
+
+
+@pytest.mark.parametrize("name", sorted(SHIPPED_RETRAINS))
+def test_shipped_log_map_is_the_committed_trial_run_bit_for_bit(name):
+    """The cards say the shipped log maps retrain bit for bit (on their CPU type): their training logs equal
+    the trial runs committed under benchmarks/results/ in every column but the timings, and the cards name
+    the encoder and the config they were trained from."""
+    import csv
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+
+    def rows(path):
+        with open(path, newline="") as f:
+            return list(csv.DictReader(f))
+
+    shipped = rows(root / "models" / f"{name}.csv")
+    trial = rows(root / "benchmarks" / "results" / SHIPPED_RETRAINS[name] / "log.csv")
+    cols = list(shipped[0])[: list(shipped[0]).index("log_std_w") + 1]
+    assert len(shipped) == len(trial) == 250
+    assert [[r[c] for c in cols] for r in shipped] == [[r[c] for c in cols] for r in trial]
+    card = (root / "models" / f"{name}.md").read_text()
+    assert "method `logmappaper` (serving Table II row `logmap`)" in card
+    assert f"retrain: `lognav train --config configs/{name}.yaml`" in card
+    assert "method: logmappaper" in (root / "configs" / f"{name}.yaml").read_text()

@@ -1,7 +1,8 @@
 """Env. a over seed draws of the four Comb2 methods under the `narrow3` recipe (session 20).
 
 Usage (repository root): python benchmarks/results/session20-narrow3-seeds/summarize.py
-Seed 0 of every method is the shipped model (`results/table2/table2.json`, sampled). The log map's seeds
+Seed 0 of every method was the shipped model (`results/table2/table2.json` until session 46,
+frozen as `SEED0_TABLE`, sampled). The log map's seeds
 1 and 2 are session 19's rule runs (`../session19-logmap360/narrow3-comb2_s{1,2}/eval_sampled_50ep.json`);
 the other methods' are this session's (`<method>_s<S>.sampled.json`, from `lognav train --config
 configs/<method>-comb2.yaml --seed S` and `lognav eval --policy best.pt --scenario env_a_crowd env_a_narrow
@@ -17,6 +18,9 @@ from lognav.eval.paper import METHOD_LABELS, env_a_pooled
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
+SEED0_TABLE = (
+    "benchmarks/results/session47-reship/session24_set/table2.json"  # the session-24 set, as shipped then
+)
 
 
 def pooled(rows: dict) -> tuple[float, float, float]:
@@ -27,7 +31,7 @@ def pooled(rows: dict) -> tuple[float, float, float]:
 
 def draws(method: str) -> dict[int, tuple[float, float, float]]:
     """{seed: (Env. a, crowd, narrow)} for the seeds measured so far."""
-    table = json.loads((ROOT / "results/table2/table2.json").read_text())["rows"]
+    table = json.loads((ROOT / SEED0_TABLE).read_text())["rows"]
     out = {0: pooled({r["scenario"]: r for r in table if r["method"] == METHOD_LABELS[method]})}
     for seed in (1, 2):
         if method == "logmap":

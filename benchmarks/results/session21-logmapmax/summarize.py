@@ -4,7 +4,8 @@ Usage (repository root): python benchmarks/results/session21-logmapmax/summarize
 `logmapmax-comb2_s<S>/` are this session's runs (`lognav train --config
 benchmarks/results/session21-logmapmax/logmapmax-comb2.yaml --seed S`, then `lognav eval --policy best.pt
 --scenario env_a_crowd env_a_narrow --episodes 50 --sampled --json`). The log map's draws of the same
-(`narrow3`) config: seed 0 is the shipped model (`results/table2/table2.json`), seeds 1 and 2 session 19's
+(`narrow3`) config: seed 0 was the shipped model (`results/table2/table2.json` until session 46,
+frozen as `SEED0_TABLE`), seeds 1 and 2 session 19's
 (`../session19-logmap360/narrow3-comb2_s{1,2}/`). Channel contacts from `../session18-narrow-hits/
 narrow_hits.py` (`hits.md` in each run folder; the log map's seed 0 in `logmap-comb2_s0/`). All trained
 and evaluated on the same Intel Xeon. Env. a pools the two halves over robot-episodes, as Table II does.
@@ -23,6 +24,9 @@ from lognav.eval.paper import METHOD_LABELS, env_a_pooled
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
+SEED0_TABLE = (
+    "benchmarks/results/session47-reship/session24_set/table2.json"  # the session-24 set, as shipped then
+)
 SEEDS = (0, 1, 2)
 COMB1_BASELINES = {
     0: "benchmarks/results/session17-sampled-test/score/logmap-comb1-es_s0-epoch_0120.json",
@@ -53,7 +57,7 @@ def contacts(hits: Path) -> tuple[float, float, float]:
 
 def logmap_draw(seed: int) -> tuple[tuple[float, float, float], Path]:
     if seed == 0:
-        table = json.loads((ROOT / "results/table2/table2.json").read_text())["rows"]
+        table = json.loads((ROOT / SEED0_TABLE).read_text())["rows"]
         rows = {r["scenario"]: r for r in table if r["method"] == METHOD_LABELS["logmap"]}
         return pooled(rows), HERE / "logmap-comb2_s0/hits.md"
     d = ROOT / f"benchmarks/results/session19-logmap360/narrow3-comb2_s{seed}"

@@ -3,7 +3,8 @@
 Usage (repository root): python benchmarks/results/session24-comb1-seeds/summarize.py [--plot] > \
     benchmarks/results/session24-comb1-seeds/summary.md
 (`--plot` also writes seed_spread.png here.)
-Seed 0 of every method is the shipped model (`results/table2/table2.json`, sampled). The baselines' seeds 1
+Seed 0 of every method was the shipped model (`results/table2/table2.json` until session 46,
+frozen as `SEED0_TABLE`, sampled). The baselines' seeds 1
 and 2 are this session's (`<method>-comb1_s<S>/eval_sampled_50ep.json`, from `lognav train --config
 configs/<method>-comb1.yaml --seed S` and `lognav eval --policy best.pt --scenario circle1 circle2 cross
 corridor --episodes 50 --sampled --json`). The log map's seeds 1-5 are sessions 22-23's crowd12 runs. All
@@ -21,6 +22,9 @@ from lognav.eval.paper import METHOD_LABELS, paper_numbers
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
+SEED0_TABLE = (
+    "benchmarks/results/session47-reship/session24_set/table2.json"  # the session-24 set, as shipped then
+)
 SCENARIOS = ("circle1", "circle2", "cross", "corridor")
 ENV_LETTERS = ("b", "c", "d", "e")
 LOGMAP_SEEDS = {
@@ -37,7 +41,7 @@ LOGMAP_SEEDS = {
 
 def draws(method: str) -> dict[int, list[float]]:
     """{seed: [circle1, circle2, cross, corridor] Ar} for the seeds measured so far; seed 0 from Table II."""
-    table = json.loads((ROOT / "results/table2/table2.json").read_text())["rows"]
+    table = json.loads((ROOT / SEED0_TABLE).read_text())["rows"]
     by_scenario = {r["scenario"]: r["Ar"] for r in table if r["method"] == METHOD_LABELS[method]}
     out = {0: [by_scenario[s] for s in SCENARIOS]}
     paths = (
