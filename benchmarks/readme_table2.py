@@ -73,7 +73,7 @@ def readme_table(sampled: dict, mean: dict) -> str:
                 ENV_LABELS[key] if i == 0 else "",
                 m,
                 _bold(ar_cell(r["Ar"], r["Ar_se"]), ranked and r["Ar"] == best_ar),
-                fmt(r["paper_Ar"]) if r["paper_Ar"] is not None else "-",
+                fmt(r["paper_Ar"]),
                 _bold(fmt(r["Aav"]), ranked and r["Aav"] == best_aav),
                 f"{r['paper_Aav']:g}" if r["paper_Aav"] is not None else "-",
                 fmt(r["Atd"], 2),
