@@ -17,7 +17,7 @@ import sys
 from pathlib import Path
 
 from lognav.eval.paper import ENVS
-from lognav.eval.report import ar_cell, fmt
+from lognav.eval.report import ar_cell, fmt, markdown
 
 ENV_LABELS = {
     "a": "a (crowd + narrow, Comb2)",
@@ -60,7 +60,7 @@ def _bold(text: str, on: bool) -> str:
 def readme_table(sampled: dict, mean: dict) -> str:
     """The Markdown table from a sampled-action and a mean-action `table2.json` (as dicts)."""
     rows_s, rows_m = pooled_rows(sampled), pooled_rows(mean)
-    lines = ["| " + " | ".join(HEADERS) + " |", "|" + "|".join("---" for _ in HEADERS) + "|"]
+    lines = []
     for key in ENVS:
         methods = [m for (k, m) in rows_s if k == key]
         learned = [rows_s[(key, m)] for m in methods if m != ORCA and rows_s[(key, m)]["Ar"] is not None]
@@ -80,8 +80,8 @@ def readme_table(sampled: dict, mean: dict) -> str:
                 fmt(r["paper_Atd"]),
                 fmt(rm["Ar"]) if rm is not None else "-",
             ]
-            lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines)
+            lines.append(cells)
+    return markdown(HEADERS, lines)
 
 
 def _learned_methods(rows: dict) -> list[str]:
@@ -92,7 +92,7 @@ def aav_table(sampled: dict) -> str:
     """README's Aav table: per Env., `Aav arrived (Aav)` for each method; bold: lowest learned Aav arrived."""
     rows = pooled_rows(sampled)
     methods = _learned_methods(rows)
-    lines = ["| Env. | " + " | ".join([*methods, ORCA]) + " |", "|---" * (len(methods) + 2) + "|"]
+    lines = []
     for key in ENVS:
         best = min(rows[(key, m)]["Aav_arrived"] for m in methods)
         cells = [
@@ -102,8 +102,8 @@ def aav_table(sampled: dict) -> str:
             )
             for m in [*methods, ORCA]
         ]
-        lines.append(f"| {key} | " + " | ".join(cells) + " |")
-    return "\n".join(lines)
+        lines.append([key, *cells])
+    return markdown(["Env.", *methods, ORCA], lines)
 
 
 def guard_table(sampled: dict, guarded: dict) -> str:
@@ -112,7 +112,7 @@ def guard_table(sampled: dict, guarded: dict) -> str:
     rows_s, rows_g = pooled_rows(sampled), pooled_rows(guarded)
     methods = _learned_methods(rows_s)
     labels = [m.replace("logarithmic map", "log map") for m in methods]
-    lines = ["| Env. | " + " | ".join([*labels, "paper's log map"]) + " |", "|---" * (len(methods) + 2) + "|"]
+    lines = []
     for key in ENVS:
         with_guard = {m: rows_g[(key, f"{m} + guard")]["Ar"] for m in methods}
         best = max(with_guard.values())
@@ -120,8 +120,8 @@ def guard_table(sampled: dict, guarded: dict) -> str:
             f"{fmt(rows_s[(key, m)]['Ar'])} -> " + _bold(fmt(with_guard[m]), with_guard[m] == best)
             for m in methods
         ]
-        lines.append(f"| {key} | " + " | ".join([*cells, fmt(rows_s[(key, methods[-1])]["paper_Ar"])]) + " |")
-    return "\n".join(lines)
+        lines.append([key, *cells, fmt(rows_s[(key, methods[-1])]["paper_Ar"])])
+    return markdown(["Env.", *labels, "paper's log map"], lines)
 
 
 def main(argv: list[str]) -> int:

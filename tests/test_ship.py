@@ -178,17 +178,13 @@ def test_shipped_log_map_is_the_committed_trial_run_bit_for_bit(name):
     """The cards say the shipped log maps retrain bit for bit (on their CPU type): their training logs equal
     the trial runs committed under benchmarks/results/ in every column but the timings, and the cards name
     the encoder and the config they were trained from."""
-    import csv
     from pathlib import Path
 
+    from lognav.ship import read_log
+
     root = Path(__file__).resolve().parents[1]
-
-    def rows(path):
-        with open(path, newline="") as f:
-            return list(csv.DictReader(f))
-
-    shipped = rows(root / "models" / f"{name}.csv")
-    trial = rows(root / "benchmarks" / "results" / SHIPPED_RETRAINS[name] / "log.csv")
+    shipped = read_log(root / "models" / f"{name}.csv")
+    trial = read_log(root / "benchmarks" / "results" / SHIPPED_RETRAINS[name] / "log.csv")
     cols = list(shipped[0])[: list(shipped[0]).index("log_std_w") + 1]
     assert len(shipped) == len(trial) == 250
     assert [[r[c] for c in cols] for r in shipped] == [[r[c] for c in cols] for r in trial]
