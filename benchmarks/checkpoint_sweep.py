@@ -7,7 +7,13 @@ only evaluates what is missing), then prints a Markdown table (epoch, test reach
 scenario) and writes `OUT/sweep.csv` and `OUT/sweep.png`. It answers "when in training does a skill appear
 or go?" (docs/decisions.md, session 10: the corridor is lost while the crowd and circle are learnt).
 
+With `--first-at X` it also answers "how long did training take to get there?" (DESIGN section 7's time
+to train): the earliest checkpoint whose Ar on the first `--scenario` is >= X is evaluated again on fresh
+episodes (seeds `--confirm-seed` onwards, which chose nothing), and the script prints that checkpoint's
+training time and whether the fresh score holds X (session 48's rule). It picks nothing to ship.
+
 Usage: python benchmarks/checkpoint_sweep.py RUN --scenario narrow corridor --episodes 20 --out DIR
+       python benchmarks/checkpoint_sweep.py RUN --scenario circle2 --episodes 50 --out DIR --first-at 0.9
        python benchmarks/checkpoint_sweep.py --compare DIR1 DIR2 ... --column corridor_Ar --out FIG.png
 """
 
@@ -43,9 +49,6 @@ def sweep(
     its cache files end in `.sampled.json`, so the two protocols never mix."""
     from tqdm import tqdm
 
-    from lognav.eval.metrics import jsonable
-    from lognav.eval.report import run_eval
-
     ckpts = sorted((run / "tested").glob("epoch_*.pt"))
     if not ckpts:
         raise SystemExit(f"{run}/tested: no epoch_*.pt (runs before session 9 keep no tested checkpoints)")
@@ -53,23 +56,7 @@ def sweep(
     tests, rows = read_test_log(run), []
     for c in tqdm(ckpts, desc=run.name, unit="ckpt"):
         cache = out / f"{c.stem}{'.sampled' if sampled else ''}.json"
-        m = json.loads(cache.read_text()) if cache.is_file() else {}
-        if not all(s in m for s in scenarios):
-            m = jsonable(
-                run_eval(
-                    str(c),
-                    scenarios,
-                    episodes,
-                    0,
-                    None,
-                    progress=False,
-                    torch_threads=threads,
-                    deterministic=not sampled,
-                )["metrics"]
-            )
-            tmp = cache.with_suffix(".tmp")
-            tmp.write_text(json.dumps(m))
-            tmp.replace(cache)
+        m = evaluate_cached(c, scenarios, episodes, 0, cache, threads, sampled)
         epoch = int(c.stem.split("_")[1])
         reach, wall = tests.get(epoch, (float("nan"), float("nan")))
         row = {"epoch": epoch, "wall_min": wall, "test_reach": reach}
@@ -77,6 +64,73 @@ def sweep(
             row[f"{s}_Ar"], row[f"{s}_timeout"] = m[s]["Ar"], m[s]["timeout"]
         rows.append(row)
     return rows
+
+
+def evaluate_cached(
+    ckpt: Path, scenarios: list[str], episodes: int, seed: int, cache: Path, threads: int, sampled: bool
+) -> dict:
+    """`{scenario: metrics}` of one checkpoint (`lognav eval --json`'s layout), read from `cache` if it
+    holds every scenario, else evaluated (episodes seeds `seed` .. `seed + episodes - 1`) and written there
+    atomically."""
+    from lognav.eval.metrics import jsonable
+    from lognav.eval.report import run_eval
+
+    m = json.loads(cache.read_text()) if cache.is_file() else {}
+    if not all(s in m for s in scenarios):
+        m = jsonable(
+            run_eval(
+                str(ckpt),
+                scenarios,
+                episodes,
+                seed,
+                None,
+                progress=False,
+                torch_threads=threads,
+                deterministic=not sampled,
+            )["metrics"]
+        )
+        tmp = cache.with_suffix(".tmp")
+        tmp.write_text(json.dumps(m))
+        tmp.replace(cache)
+    return m
+
+
+def first_reaching(rows: list[dict], scenario: str, threshold: float) -> dict | None:
+    """The sweep row of the earliest epoch whose `<scenario>_Ar` is >= `threshold`, or None."""
+    hits = [r for r in sorted(rows, key=lambda r: r["epoch"]) if r[f"{scenario}_Ar"] >= threshold]
+    return hits[0] if hits else None
+
+
+def time_to_reach(
+    run: Path,
+    rows: list[dict],
+    scenario: str,
+    threshold: float,
+    episodes: int,
+    confirm_seed: int,
+    out: Path,
+    threads: int = 1,
+    sampled: bool = False,
+) -> dict:
+    """Time to train: the earliest checkpoint reaching `threshold` on `scenario` in the sweep, scored again
+    on `episodes` fresh episodes from seed `confirm_seed`. Returns `{"epoch", "wall_min", "sweep_Ar",
+    "fresh_Ar", "met"}` (epoch None and met False when no checkpoint reaches it); met needs both scores
+    >= threshold."""
+    row = first_reaching(rows, scenario, threshold)
+    if row is None:
+        return {"epoch": None, "wall_min": None, "sweep_Ar": None, "fresh_Ar": None, "met": False}
+    name = f"epoch_{row['epoch']:04d}"
+    cache = out / f"{name}.seed{confirm_seed}{'.sampled' if sampled else ''}.json"
+    fresh = evaluate_cached(
+        run / "tested" / f"{name}.pt", [scenario], episodes, confirm_seed, cache, threads, sampled
+    )[scenario]["Ar"]
+    return {
+        "epoch": row["epoch"],
+        "wall_min": row["wall_min"],
+        "sweep_Ar": row[f"{scenario}_Ar"],
+        "fresh_Ar": fresh,
+        "met": bool(fresh >= threshold),
+    }
 
 
 def _figure():
@@ -132,6 +186,15 @@ def main() -> None:
     p.add_argument("--sampled", action="store_true", help="sample the actions (Table II's protocol)")
     p.add_argument("--compare", type=Path, nargs="+", help="instead: plot --column of these sweep folders")
     p.add_argument("--column", default="corridor_Ar", help="with --compare: the sweep.csv column to plot")
+    p.add_argument(
+        "--first-at",
+        type=float,
+        metavar="X",
+        help="time to train: the earliest checkpoint with Ar >= X on the first --scenario, re-scored",
+    )
+    p.add_argument(
+        "--confirm-seed", type=int, default=1000, help="with --first-at: first seed of the fresh episodes"
+    )
     a = p.parse_args()
     if a.compare:
         compare(a.compare, a.column, a.out)
@@ -154,6 +217,17 @@ def main() -> None:
         a.out / "sweep.png",
     )
     print(f"wrote {a.out / 'sweep.csv'} and {a.out / 'sweep.png'}")
+    if a.first_at is not None:
+        s = a.scenario[0]
+        t = time_to_reach(a.run, rows, s, a.first_at, a.episodes, a.confirm_seed, a.out, a.threads, a.sampled)
+        if t["epoch"] is None:
+            print(f"time to train: no tested checkpoint reaches {s} Ar >= {a.first_at}: not met")
+        else:
+            print(
+                f"time to train: epoch {t['epoch']} after {t['wall_min']:.1f} min reaches {s} Ar {t['sweep_Ar']:.3f}"
+                f" (seeds 0-{a.episodes - 1}); on seeds {a.confirm_seed}-{a.confirm_seed + a.episodes - 1}"
+                f" {t['fresh_Ar']:.3f}: {'met' if t['met'] else 'not met'}"
+            )
 
 
 if __name__ == "__main__":

@@ -68,6 +68,21 @@ def test_checkpoint_sweep_evaluates_each_tested_checkpoint_once_and_plots(tmp_pa
     sweep_mod.compare([out, out], "real_static_Ar", tmp_path / "cmp.png")
     assert (out / "sweep.png").stat().st_size > 0 and (tmp_path / "cmp.png").stat().st_size > 0
 
+    # time to train: the earliest checkpoint at the threshold, re-scored on fresh episodes
+    rows_by_ar = [{**r, "real_static_Ar": ar} for r, ar in zip(rows, [0.5, 0.95], strict=True)]
+    assert sweep_mod.first_reaching(rows_by_ar, "real_static", 0.9)["epoch"] == 2
+    assert sweep_mod.first_reaching(rows_by_ar, "real_static", 0.4)["epoch"] == 1
+    assert sweep_mod.first_reaching(rows_by_ar, "real_static", 0.99) is None
+    monkeypatch.undo()
+    t = sweep_mod.time_to_reach(run, rows_by_ar, "real_static", 0.9, 1, 7, out)
+    fresh = out / "epoch_0002.seed7.json"
+    assert fresh.is_file()  # scored on seed 7, cached beside the sweep's files
+    assert t["epoch"] == 2 and t["wall_min"] == rows[1]["wall_min"] and t["sweep_Ar"] == 0.95
+    assert t["fresh_Ar"] == sweep_mod.json.loads(fresh.read_text())["real_static"]["Ar"]
+    assert t["met"] == (t["fresh_Ar"] >= 0.9)
+    none = sweep_mod.time_to_reach(run, rows_by_ar, "real_static", 0.99, 1, 7, out)
+    assert none["epoch"] is None and none["met"] is False
+
 
 def test_checkpoint_sweep_names_a_run_without_tested_checkpoints(tmp_path):
     sweep_mod = load_script("checkpoint_sweep")
