@@ -618,3 +618,20 @@ def test_geodesic_progress_option_trains_and_is_validated(tmp_path):
     assert load_config(tmp_path / "geodesic" / "config.yaml").progress_distance == "geodesic"
     with pytest.raises(ConfigError, match="progress_distance"):
         validate_config({"name": "x", **cfg, "progress_distance": "manhattan"})
+
+
+def test_cli_train_no_progress_writes_no_bars(tmp_path):
+    import subprocess
+    import sys
+
+    import yaml
+
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump({**TINY, "name": "tiny", "epochs": 1, "eval_every": 100}))
+    run = tmp_path / "run"
+    cmd = [sys.executable, "-m", "lognav.cli", "train", "--config", str(cfg), "--out", str(run)]
+    p = subprocess.run([*cmd, "--no-progress"], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    assert "epoch/s" not in p.stderr  # no tqdm bar (without the flag the epoch bar is there)
+    assert "done: epoch 1" in p.stdout
+    assert len(list(csv.DictReader(open(run / "log.csv")))) == 1

@@ -90,7 +90,7 @@ def _cmd_train(args) -> int:
     from lognav.machine import describe, machine_info
 
     print(f"on {describe(machine_info())}")
-    row = trainer.train(minutes=args.minutes)
+    row = trainer.train(minutes=args.minutes, progress=not args.no_progress)
     print(f"done: epoch {row.get('epoch', trainer.epoch)}, best test reach rate {trainer.best_reach:.3f}")
     return 0
 
@@ -178,6 +178,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument(
         "--minutes", type=float, help="also stop after this many minutes (checkpointed; --resume goes on)"
+    )
+    s.add_argument(
+        "--no-progress", action="store_true", help="no progress bars (for logs; RUN/log.csv has every epoch)"
     )
     s.set_defaults(fn=_cmd_train)
 
