@@ -4,14 +4,13 @@
 
 Reads committed files only: `sweep_mean/` and `sweep_sampled/` (`benchmarks/checkpoint_sweep.py`'s per-checkpoint
 JSON: circle2, 50 episodes, seeds 0-49; `*.seed1000*.json`: the re-score on seeds 1000-1049), the swept run's
-`logmap_comb1_run/` (config, log.csv, pretrain.csv: the shipped card's own training, equal to models/logmap-comb1.csv
-on the day), this folder's
-`comb2_paper_s4/` and session 46's folders for the Comb2 pairs. The rule is `rules.md`.
+`logmap_comb1_run/` (config, log.csv, pretrain.csv: the shipped card's own training, equal to
+models/logmap-comb1.csv on the day), `resumed_500/log.csv` (its copy resumed to 500 epochs), `comb2_paper_s4/`
+and session 46's folders for the Comb2 pairs. The rule is `rules.md`.
 """
 
 from __future__ import annotations
 
-import csv
 import importlib.util
 import json
 import statistics
@@ -37,16 +36,12 @@ def _load(name: str, path: Path):
 sweep_mod = _load("checkpoint_sweep", ROOT / "benchmarks" / "checkpoint_sweep.py")
 sys.path.insert(0, str(S46.parent))
 s46 = _load("s46_summarize", S46 / "summarize.py")
-
-
-def read_log(path: Path) -> list[dict]:
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+from paired_trial import log_rows  # noqa: E402
 
 
 def training_log() -> dict[int, dict]:
     """The resumed copy's log by epoch: its epochs 1-250 are the shipped run's rows (checked in `main`)."""
-    return {int(r["epoch"]): r for r in read_log(HERE / "resumed_500" / "log.csv")}
+    return {int(r["epoch"]): r for r in log_rows(HERE / "resumed_500")}
 
 
 def sweep_rows(folder: Path, suffix: str) -> list[dict]:
@@ -166,10 +161,7 @@ def main() -> None:
         "training (session 47's fresh-clone retrain, AMD EPYC, alone, 20.2 min); every tested checkpoint on "
         "circle2, 50 episodes (seeds 0-49), threads 1. DESIGN section 7: Ar >= 0.9 on circle2 within 1 hour."
     )
-    shipped, resumed = (
-        read_log(HERE / "logmap_comb1_run" / "log.csv"),
-        read_log(HERE / "resumed_500" / "log.csv"),
-    )
+    shipped, resumed = log_rows(HERE / "logmap_comb1_run"), log_rows(HERE / "resumed_500")
     same = resumed[: len(shipped)] == shipped
     print(
         f"\nEpochs 251-500: a copy of the run resumed with `--epochs 500` (exact resume, the same learning rates), "
