@@ -86,6 +86,25 @@ def table(title: str, by_seed: dict[int, dict]) -> None:
         )
 
 
+def pair_table(
+    trial: dict[int, dict], shipped: dict[int, dict], seeds: list[int], counted: bool = True
+) -> None:
+    """Markdown rows trial / shipped per seed (both halves, Env. a, the difference); with `counted`, a last
+    column says whether rules.md counts the seed."""
+    print(
+        "| seed | env_a_crowd trial / shipped | env_a_narrow trial / shipped | Env. a trial / shipped "
+        "| difference |" + (" counted |" if counted else "")
+    )
+    print("|---|---|---|---|---|" + ("---|" if counted else ""))
+    for s in seeds:
+        t, r = trial[s], shipped[s]
+        last = f" {'yes' if s in FRESH else 'no (seen)'} |" if counted else ""
+        print(
+            f"| {s} | {t['crowd']:.3f} / {r['crowd']:.3f} | {t['narrow']:.3f} / {r['narrow']:.3f} | "
+            f"{t['a']:.3f} / {r['a']:.3f} | {t['a'] - r['a']:+.3f} |" + last
+        )
+
+
 def verdict(diffs: list[float], crowd_diffs: list[float]) -> str:
     """rules.md: confirmed / no help / unclear from the fresh pairs' Env. a and env_a_crowd differences."""
     gain, up = statistics.mean(diffs), sum(d > 0 for d in diffs)
@@ -122,17 +141,7 @@ def main() -> None:
 
     pairs = [s for s in sorted(trial) if s in shipped]
     print("\n## Paired with the same seeds\n")
-    print(
-        "| seed | env_a_crowd trial / shipped | env_a_narrow trial / shipped | Env. a trial / shipped "
-        "| difference | counted |"
-    )
-    print("|---|---|---|---|---|---|")
-    for s in pairs:
-        t, r = trial[s], shipped[s]
-        print(
-            f"| {s} | {t['crowd']:.3f} / {r['crowd']:.3f} | {t['narrow']:.3f} / {r['narrow']:.3f} | "
-            f"{t['a']:.3f} / {r['a']:.3f} | {t['a'] - r['a']:+.3f} | {'yes' if s in FRESH else 'no (seen)'} |"
-        )
+    pair_table(trial, shipped, pairs)
     fresh = [s for s in pairs if s in FRESH]
     if not fresh:
         return

@@ -132,17 +132,8 @@ def comb2_pairs() -> None:
         "(it shared the cores with a sweep). The other side is session 46's `ship_s4/`."
     )
     fresh = [s for s in (1, 2, 3, 4) if s in trial and s in shipped]
-    print(
-        "\n| seed | env_a_crowd trial / shipped | env_a_narrow trial / shipped | Env. a trial / shipped "
-        "| difference |"
-    )
-    print("|---|---|---|---|---|")
-    for s in fresh:
-        t, r = trial[s], shipped[s]
-        print(
-            f"| {s} | {t['crowd']:.3f} / {r['crowd']:.3f} | {t['narrow']:.3f} / {r['narrow']:.3f} | "
-            f"{t['a']:.3f} / {r['a']:.3f} | {t['a'] - r['a']:+.3f} |"
-        )
+    print()
+    s46.pair_table(trial, shipped, fresh, counted=False)
     diffs = [trial[s]["a"] - shipped[s]["a"] for s in fresh]
     sd = statistics.stdev(diffs)
     print(
