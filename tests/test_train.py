@@ -242,6 +242,39 @@ def test_robot_margin_reaches_only_the_training_worlds(tmp_path, monkeypatch):
         tiny(robot_margin=-0.1)
 
 
+def test_accel_limits_reach_every_world_of_the_run(tmp_path, monkeypatch):
+    import lognav.eval.runner as runner
+    import lognav.train.imitation as imitation
+    from lognav.train.rollout import RolloutWorker
+
+    cfg = tiny(epochs=1, accel_limits=[2.0, 3.0], pretrain={"samples": 64, "epochs": 1})
+    assert cfg.world_options == {"accel_limits": (2.0, 3.0)} and tiny().world_options == {}
+    w = RolloutWorker(cfg.model_dump(), 0, ["cross", "circle"], seed=0)
+    assert [x.accel_limits for x in w.worlds] == [(2.0, 3.0), (2.0, 3.0)]
+    w.collect(w.model.state_dict(), 40)
+    assert RolloutWorker(tiny().model_dump(), 0, ["cross"], seed=0).worlds[0].accel_limits is None
+    seen = {"test": set(), "demos": set()}
+
+    def recording(key, base):
+        class Recording(base):
+            def __init__(self, *args, **kwargs):
+                super().__init__(*args, **kwargs)
+                seen[key].add(self.accel_limits)
+
+        return Recording
+
+    monkeypatch.setattr(runner, "World", recording("test", runner.World))
+    monkeypatch.setattr(imitation, "World", recording("demos", imitation.World))
+    Trainer(cfg, tmp_path).train(progress=False)
+    assert seen == {"test": {(2.0, 3.0)}, "demos": {(2.0, 3.0)}}  # the in-training test and ORCA's data too
+    assert yaml.safe_load((tmp_path / "config.yaml").read_text())["accel_limits"] == [2.0, 3.0]
+    resumed = Trainer.resume(tmp_path)
+    assert resumed.cfg.world_options == {"accel_limits": (2.0, 3.0)}
+    for bad in ([2.0, 0.0], [2.0, float("nan")], [1.0]):
+        with pytest.raises(ConfigError, match="accel_limits"):
+            tiny(accel_limits=bad)
+
+
 def test_tanh_mean_squash_keeps_the_raw_mean_in_the_box_and_travels_in_the_checkpoint(tmp_path):
     torch.manual_seed(0)
     frames, goal = torch.randn(16, 3, 48, 48) * 50.0, torch.randn(16, 3) * 50.0

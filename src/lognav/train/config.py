@@ -6,6 +6,7 @@ its reason in the field description.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Literal
 
@@ -143,6 +144,13 @@ class TrainConfig(_Strict):
         "ORCA demonstrations, the in-training test and every evaluation keep the true 0.34 m. 0: off. 0.06 on "
         "logmap-comb1 moved b-e by +0.011 over five paired seeds (benchmarks/results/session35-margin/)",
     )
+    accel_limits: tuple[float, float] | None = Field(
+        default=None,
+        description="ours (session 49 trial): the robots' acceleration limits (m/s^2 for v, rad/s^2 for w) in every "
+        "world of the run, the PPO worlds, the warm start's ORCA demonstrations and the in-training test "
+        "(`World(accel_limits=...)`: a 0.1 s step moves v and w by at most these x 0.1). The paper's simulator "
+        "(img_env) uses [2.0, 3.0]; None: commands apply at once, as in Table II's worlds",
+    )
     log_std_init: float = Field(default=-0.5, description="ours: initial std 0.61 in raw-action units")
     mean_squash: Literal["none", "tanh"] = Field(
         default="none",
@@ -194,6 +202,10 @@ class TrainConfig(_Strict):
     def _check(self):
         if self.minibatch_size > self.steps_per_epoch:
             raise ValueError(f"minibatch_size {self.minibatch_size} > steps_per_epoch {self.steps_per_epoch}")
+        if self.accel_limits is not None and not all(math.isfinite(a) and a > 0 for a in self.accel_limits):
+            raise ValueError(
+                f"accel_limits must be two positive numbers (m/s^2, rad/s^2), got {self.accel_limits}"
+            )
         return self
 
     def bc_weight(self, epoch: int) -> float:
@@ -205,6 +217,11 @@ class TrainConfig(_Strict):
         if until <= pc.critic_epochs:
             return 0.0
         return pc.bc_coef * max(0.0, 1.0 - (epoch - pc.critic_epochs) / (until - pc.critic_epochs))
+
+    @property
+    def world_options(self) -> dict:
+        """Extra `World` arguments of every world of the run (the physics): `{}` or `{"accel_limits": ...}`."""
+        return {} if self.accel_limits is None else {"accel_limits": tuple(self.accel_limits)}
 
     @property
     def eval_names(self) -> list[str]:

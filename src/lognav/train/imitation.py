@@ -50,6 +50,7 @@ def collect_demonstrations(
     frame_stride: int = 1,
     progress_distance: str = "euclidean",
     goal_frames: int = 1,
+    world_options: dict | None = None,
 ) -> dict:
     """ORCA demonstrations encoded for `method`, until at least `n_samples` kept robot-steps.
 
@@ -79,7 +80,7 @@ def collect_demonstrations(
     while kept < n_samples:
         name = scenarios[episodes % len(scenarios)]
         if name not in worlds:
-            worlds[name] = World.from_scenario(name, seed=None, respawn=False)
+            worlds[name] = World.from_scenario(name, seed=None, respawn=False, **(world_options or {}))
             goal_distance[name] = GoalDistance(progress_distance)
         w = worlds[name]
         w.reset(seed * 100003 + episodes)

@@ -15,26 +15,38 @@ EVAL_SEED_BASE = 1_000_000
 
 
 def arrival_counts(
-    model, scenarios: list[str], episodes: int, deterministic: bool = True
+    model,
+    scenarios: list[str],
+    episodes: int,
+    deterministic: bool = True,
+    world_options: dict | None = None,
 ) -> dict[str, list[tuple[int, int]]]:
     """`{scenario: [(robots arrived without collision, robots)] per episode}` of the in-training test.
 
     `deterministic=False` samples the actions, seeded per episode (`LearnedController`), as Table II does.
+    `world_options`: the run's physics (`TrainConfig.world_options`; none: Table II's worlds).
     """
     ctrl = LearnedController(Policy(model), "training-test", deterministic=deterministic)
     counts = {}
     for name in scenarios:
-        res = evaluate(ctrl, name, episodes, EVAL_SEED_BASE, progress=False, keep_first_trails=False)
+        res = evaluate(
+            ctrl,
+            name,
+            episodes,
+            EVAL_SEED_BASE,
+            progress=False,
+            keep_first_trails=False,
+            world_options=world_options,
+        )
         counts[name] = [(int((r.arrived & ~r.collided).sum()), int(r.arrived.size)) for r in res.records]
     return counts
 
 
-def reach_rate(model, scenarios: list[str], episodes: int, deterministic: bool = True) -> float:
+def reach_rate(
+    model, scenarios: list[str], episodes: int, deterministic: bool = True, world_options: dict | None = None
+) -> float:
     """Fraction of robot-episodes that arrive without collision, over `episodes` per scenario
     (`arrival_counts` pooled over scenarios and episodes)."""
-    rows = [
-        c
-        for per_episode in arrival_counts(model, scenarios, episodes, deterministic).values()
-        for c in per_episode
-    ]
+    counts = arrival_counts(model, scenarios, episodes, deterministic, world_options)
+    rows = [c for per_episode in counts.values() for c in per_episode]
     return sum(ok for ok, _ in rows) / max(sum(n for _, n in rows), 1)

@@ -209,6 +209,7 @@ class Trainer:
             frame_stride=cfg.frame_stride,
             progress_distance=cfg.progress_distance,
             goal_frames=cfg.goal_frames,
+            world_options=cfg.world_options,
         )
         if pc.bc_coef > 0.0:
             self.demos = demos
@@ -382,7 +383,11 @@ class Trainer:
                 if cfg.eval_episodes and (self.epoch % cfg.eval_every == 0 or self.epoch == target):
                     t0 = time.perf_counter()
                     reach = reach_rate(
-                        self.model, cfg.eval_names, cfg.eval_episodes, deterministic=not cfg.eval_sampled
+                        self.model,
+                        cfg.eval_names,
+                        cfg.eval_episodes,
+                        deterministic=not cfg.eval_sampled,
+                        world_options=cfg.world_options,
                     )
                     t_eval = time.perf_counter() - t0
                     self.last_reach = reach
