@@ -212,6 +212,25 @@ def test_sampled_evaluation_repeats_differs_from_the_mean_and_is_seeded_per_epis
         assert (getattr(two[1], key) == getattr(one[0], key)).all(), key
 
 
+def test_eval_accel_limits_equal_the_benchmark_worlds_and_refuse_bad_limits(tmp_path, capsys):
+    from lognav.eval.controllers import make_controller
+    from lognav.eval.runner import evaluate
+
+    ckpt = tiny_checkpoint(tmp_path / "angular-test.pt")
+    base = ["eval", "--policy", str(ckpt), "--scenario", "cross", "--episodes", "2", "--sampled"]
+    assert run(base + ["--no-progress", "--json", "--accel-limits", "2", "3"]) == 0
+    limited = json.loads(capsys.readouterr().out)["cross"]
+    assert run(base + ["--no-progress", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["cross"]["Aav"] != limited["Aav"]
+    ctrl = make_controller(str(ckpt), deterministic=False)
+    direct = evaluate(ctrl, "cross", 2, 0, progress=False, world_options={"accel_limits": (2.0, 3.0)})
+    assert direct.metrics["Aav"] == limited["Aav"]  # the flag builds benchmarks/accel_limits.py's worlds
+    assert run(base + ["--no-progress", "--accel-limits", "2", "3"]) == 0
+    assert "acceleration limited to 2 m/s^2 and 3 rad/s^2" in capsys.readouterr().out
+    assert run(base + ["--no-progress", "--accel-limits", "2", "0"]) == 2
+    assert "accel_limits must be two positive numbers" in capsys.readouterr().err
+
+
 def test_sampled_controller_draws_from_the_episode_seed(tmp_path):
     """Per-episode noise: the same world seed gives the same sampled actions, another seed others."""
     pytest.importorskip("lognav.policy")

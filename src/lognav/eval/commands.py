@@ -47,6 +47,7 @@ def cmd_eval(args) -> int:
             torch_threads=args.threads,
             deterministic=not args.sampled,
             guard=args.guard,
+            accel_limits=args.accel_limits,
         )
     except _USER_ERRORS as e:
         return _fail(e)
@@ -129,6 +130,15 @@ def add_eval_commands(subparsers) -> None:
     s.add_argument("--threads", type=int, default=1, help=THREADS_HELP)
     s.add_argument("--sampled", action="store_true", help=SAMPLED_HELP)
     s.add_argument("--guard", action="store_true", help=GUARD_HELP)
+    s.add_argument(
+        "--accel-limits",
+        type=float,
+        nargs=2,
+        metavar=("A_V", "A_W"),
+        default=None,
+        help="limit each robot's acceleration (m/s^2, rad/s^2; the paper's simulator: 2 3); default: none, "
+        "commands apply at once (Table II's worlds)",
+    )
     s.set_defaults(fn=cmd_eval)
 
     s = subparsers.add_parser(

@@ -86,11 +86,18 @@ def eval_markdown(
     seed: int,
     privileged: bool,
     sampled: bool = False,
+    accel_limits: tuple[float, float] | None = None,
 ) -> str:
-    """The `lognav eval` table: one row per scenario (`sampled`: the actions were drawn, not the mean)."""
+    """The `lognav eval` table: one row per scenario (`sampled`: the actions were drawn, not the mean;
+    `accel_limits`: the worlds limited the robots' acceleration)."""
     head = (
         f"**{controller}**: {episodes} episodes per scenario, seeds {seed}..{seed + episodes - 1}"
         + (", actions sampled from the policy's Gaussian" if sampled else "")
+        + (
+            f", acceleration limited to {accel_limits[0]:g} m/s^2 and {accel_limits[1]:g} rad/s^2"
+            if accel_limits is not None
+            else ""
+        )
         + ". "
         "Ar, collision and timeout rates over robot-episodes (Ar ± the half-width of its 95 % interval, "
         "episodes as the unit); Aav (rad/s) over robot-steps, Aav arrived over those of the arrived robots; "
@@ -133,11 +140,14 @@ def run_eval(
     torch_threads: int | None = 1,
     deterministic: bool = True,
     guard: bool = False,
+    accel_limits: tuple[float, float] | None = None,
 ) -> dict:
     """Evaluate the controller `spec` (`make_controller`) on each scenario; write files in `out` if given.
 
     `deterministic=False` samples a learned policy's actions (seeded per episode; `LearnedController`);
-    `guard=True` puts the safety guard (`lognav.sim.guard`) behind it.
+    `guard=True` puts the safety guard (`lognav.sim.guard`) behind it. `accel_limits` (m/s^2, rad/s^2): the
+    worlds limit each robot's acceleration (`World(accel_limits=...)`, the paper simulator's physics; None:
+    Table II's worlds, commands apply at once).
 
     Returns `{"controller", "privileged", "episodes", "seed", "metrics": {scenario: metrics}, "files",
     "markdown"}`. In `out`: `eval_<controller>.csv`, `eval_<controller>.json` and one
@@ -149,6 +159,9 @@ def run_eval(
     from lognav.eval.render import save_trajectories
     from lognav.eval.runner import evaluate
 
+    if accel_limits is not None and not (len(accel_limits) == 2 and all(a > 0 for a in accel_limits)):
+        raise ValueError(f"accel_limits must be two positive numbers (m/s^2, rad/s^2), got {accel_limits}")
+    options = None if accel_limits is None else {"accel_limits": tuple(float(a) for a in accel_limits)}
     ctrl = make_controller(spec, deterministic=deterministic, torch_threads=torch_threads, guard=guard)
     metrics, files = {}, []
     out_dir = Path(out) if out is not None else None
@@ -158,7 +171,14 @@ def run_eval(
         for sc in scenarios:
             bar.set_postfix_str(str(sc))
             res = evaluate(
-                ctrl, sc, episodes, seed, progress=False, bar=bar, keep_first_trails=out_dir is not None
+                ctrl,
+                sc,
+                episodes,
+                seed,
+                progress=False,
+                bar=bar,
+                keep_first_trails=out_dir is not None,
+                world_options=options,
             )
             metrics[res.scenario] = res.metrics
             if out_dir is not None and res.snapshot is not None:
@@ -168,7 +188,7 @@ def run_eval(
                 )
     privileged = bool(getattr(ctrl, "privileged", False))
     sampled = not deterministic and isinstance(ctrl, LearnedController)
-    md = eval_markdown(metrics, ctrl.name, episodes, seed, privileged, sampled)
+    md = eval_markdown(metrics, ctrl.name, episodes, seed, privileged, sampled, accel_limits)
     result = {
         "controller": ctrl.name,
         "privileged": privileged,
