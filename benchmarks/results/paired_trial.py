@@ -33,19 +33,31 @@ def log_rows(run: Path) -> list[dict]:
         return list(csv.DictReader(f))
 
 
-def draw(run: Path) -> dict:
-    """A run's seed, Table II Ar per scenario, b-d, b-e, corridor split, best test reach and wall time."""
-    ev = json.loads((run / "eval_sampled_50ep.json").read_text())
+def scores(path: Path) -> dict:
+    """A Table II evaluation's Ar and Aav per scenario, b-d, b-e and the corridor's robot-contact and timeout
+    rates. `path`: `{scenario: metrics}` as `lognav eval --json` writes it, or `{policy: {scenario: metrics}}`
+    with one policy as `benchmarks/accel_limits.py --json` writes it."""
+    ev = json.loads(path.read_text())
+    if len(ev) == 1 and not set(ev) & set(SCENARIOS):
+        (ev,) = ev.values()
     ar = [ev[s]["Ar"] for s in SCENARIOS]
-    rows = log_rows(run)
-    tests = [float(r["ReachRate"]) for r in rows if r["ReachRate"] not in ("", "nan")]
     return {
-        "seed": yaml.safe_load((run / "config.yaml").read_text())["seed"],
         "ar": ar,
+        "aav": [ev[s]["Aav"] for s in SCENARIOS],
         "bd": statistics.mean(ar[:3]),
         "be": statistics.mean(ar),
         "robot": ev["corridor"]["collision_robot"],
         "timeout": ev["corridor"]["timeout"],
+    }
+
+
+def draw(run: Path, evaluation: str = "eval_sampled_50ep.json") -> dict:
+    """A run's seed, its `scores` from the JSON file `evaluation` in `run`, best test reach and wall time."""
+    rows = log_rows(run)
+    tests = [float(r["ReachRate"]) for r in rows if r["ReachRate"] not in ("", "nan")]
+    return {
+        "seed": yaml.safe_load((run / "config.yaml").read_text())["seed"],
+        **scores(run / evaluation),
         "best": max(tests),
         "wall": float(rows[-1]["wall_time"]) / 60,
     }
