@@ -525,8 +525,9 @@ def test_best_checkpoint_ties_go_to_the_later_epoch(tmp_path, monkeypatch):
 def test_eval_sampled_tests_with_sampled_actions(tmp_path, monkeypatch):
     seen = []
 
-    def fake_reach(model, scenarios, episodes, deterministic=True):
+    def fake_reach(model, scenarios, episodes, deterministic=True, world_options=None):
         seen.append(deterministic)
+        assert world_options == {}  # no accel_limits: Table II's worlds
         return 0.5
 
     monkeypatch.setattr("lognav.train.trainer.reach_rate", fake_reach)
