@@ -158,10 +158,10 @@ def run_eval(
     from lognav.eval.controllers import LearnedController, make_controller
     from lognav.eval.render import save_trajectories
     from lognav.eval.runner import evaluate
+    from lognav.sim.world import check_accel_limits
 
-    if accel_limits is not None and not (len(accel_limits) == 2 and all(a > 0 for a in accel_limits)):
-        raise ValueError(f"accel_limits must be two positive numbers (m/s^2, rad/s^2), got {accel_limits}")
-    options = None if accel_limits is None else {"accel_limits": tuple(float(a) for a in accel_limits)}
+    accel_limits = check_accel_limits(accel_limits)
+    options = None if accel_limits is None else {"accel_limits": accel_limits}
     ctrl = make_controller(spec, deterministic=deterministic, torch_threads=torch_threads, guard=guard)
     metrics, files = {}, []
     out_dir = Path(out) if out is not None else None

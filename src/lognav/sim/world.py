@@ -29,6 +29,18 @@ from lognav.sim.lidar import _ANGLE_FIRST, _ANGLE_STEP, BEAM_COS, BEAM_SIN, _cas
 from lognav.sim.pedestrians import Pedestrians
 from lognav.sim.physics import advance
 
+
+def check_accel_limits(limits) -> tuple[float, float] | None:
+    """`World(accel_limits=...)` as a `(m/s^2, rad/s^2)` float tuple (a list from YAML or a config is fine);
+    None stays None. Raises ValueError unless two finite positive numbers."""
+    if limits is None:
+        return None
+    values = tuple(float(a) for a in limits)
+    if len(values) != 2 or not all(math.isfinite(a) and a > 0 for a in values):
+        raise ValueError(f"accel_limits must be two positive numbers (m/s^2, rad/s^2), got {list(limits)}")
+    return values
+
+
 SUB_STEP_LENGTH = 0.02
 """Largest relative displacement (m) between two bodies within one collision sub-step."""
 
@@ -90,7 +102,7 @@ class World:
         self.radius = ROBOT_RADIUS
         self.goal_tolerance = GOAL_TOLERANCE
         self.max_range = MAX_RANGE
-        self.accel_limits = accel_limits
+        self.accel_limits = check_accel_limits(accel_limits)
         self.respawn_enabled = scenario.respawn if respawn is None else respawn
         self.robot_margin = float(robot_margin)
         self.n = scenario.n_robots

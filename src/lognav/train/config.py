@@ -6,7 +6,6 @@ its reason in the field description.
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Literal
 
@@ -15,6 +14,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from lognav.errors import LognavError
 from lognav.policy.networks import METHODS
+from lognav.sim.world import check_accel_limits
 
 
 class ConfigError(LognavError, ValueError):
@@ -202,10 +202,7 @@ class TrainConfig(_Strict):
     def _check(self):
         if self.minibatch_size > self.steps_per_epoch:
             raise ValueError(f"minibatch_size {self.minibatch_size} > steps_per_epoch {self.steps_per_epoch}")
-        if self.accel_limits is not None and not all(math.isfinite(a) and a > 0 for a in self.accel_limits):
-            raise ValueError(
-                f"accel_limits must be two positive numbers (m/s^2, rad/s^2), got {self.accel_limits}"
-            )
+        check_accel_limits(self.accel_limits)  # ValueError -> ConfigError naming the field
         return self
 
     def bc_weight(self, epoch: int) -> float:
@@ -221,7 +218,7 @@ class TrainConfig(_Strict):
     @property
     def world_options(self) -> dict:
         """Extra `World` arguments of every world of the run (the physics): `{}` or `{"accel_limits": ...}`."""
-        return {} if self.accel_limits is None else {"accel_limits": tuple(self.accel_limits)}
+        return {} if self.accel_limits is None else {"accel_limits": check_accel_limits(self.accel_limits)}
 
     @property
     def eval_names(self) -> list[str]:

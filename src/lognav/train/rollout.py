@@ -39,11 +39,6 @@ def make_model(cfg: dict) -> ActorCritic:
     )
 
 
-def _limits(value) -> tuple[float, float] | None:
-    """Config `accel_limits` (a list after a YAML or pickle round trip) as `World` takes it."""
-    return None if value is None else (float(value[0]), float(value[1]))
-
-
 class RolloutWorker:
     """Collects samples from its worlds. cfg: a `TrainConfig.model_dump()`; worlds: scenario names."""
 
@@ -69,7 +64,7 @@ class RolloutWorker:
                 seed=int(self.rng.integers(2**31)),
                 respawn=self.cfg["respawn"],
                 robot_margin=self.cfg["robot_margin"],
-                accel_limits=_limits(self.cfg.get("accel_limits")),
+                accel_limits=self.cfg.get("accel_limits"),
             )
             b = ObservationBuilder(
                 self.cfg["method"],
